@@ -1,0 +1,1 @@
+//! dopri (skeleton)
