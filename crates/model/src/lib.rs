@@ -1,1 +1,20 @@
-//! model (skeleton)
+//! The planar five-link biped of Arous & Boubaker (2014), derived from first principles.
+//!
+//! * [`Params`] — Table 1 and its validation; [`Convention`] — how the swing links point.
+//! * [`Robot`] — closed-form kinematics (h(θ) of (1), J(θ) of (2)) and the Lagrangian dynamics
+//!   M(θ) θ̈ + H(θ, θ̇) + G(θ) = D_true U of (3). Start at [`Robot::mass_matrix`]; the
+//!   derivation is in the [`robot`] module docs.
+//! * [`geometry`] — the chain's geometry, generic over the number type.
+//! * [`ad`] — the same quantities by automatic differentiation of L = T − V: the independent
+//!   ground truth the tests compare against.
+//!
+//! Conventions (DESIGN.md): absolute link angles θ1..θ5 counter-clockwise from the horizontal,
+//! stance ankle at the origin, y up, gravity −y. Array indices are 0-based: `mass[0]` is m1.
+
+pub mod ad;
+pub mod geometry;
+mod params;
+pub mod robot;
+
+pub use params::{Convention, ParamError, ParamWarning, Params, ParseConventionError};
+pub use robot::{DynamicsError, Joints, Matrix2x5, Matrix5, Robot, Terms, Vector2, Vector5};
