@@ -1,0 +1,611 @@
+//! The DOPRI5 core: Hairer's `DOPCOR` step loop, `HINIT`, and the per-step output work.
+#![allow(
+    clippy::float_cmp,
+    reason = "exact comparisons are intended: they mirror Hairer's code (step ends, tf == t0, a == c in Brent)"
+)]
+
+use crate::events::{brent, crossing};
+use crate::solution::{DenseStore, interp};
+use crate::tableau::*;
+use crate::{
+    Error, Event, EventHit, Options, Output, Solution, State, Stats, Stiffness, Tolerance,
+};
+
+/// Tolerances resolved for a problem of `n` components.
+enum Tol<'a> {
+    Scalar(f64, f64),
+    Vector(&'a [f64], &'a [f64]),
+    Mixed(Vec<f64>, Vec<f64>),
+}
+
+impl Tol<'_> {
+    #[inline(always)]
+    fn sk(&self, i: usize, y: f64) -> f64 {
+        match self {
+            Tol::Scalar(a, r) => a + r * y,
+            Tol::Vector(a, r) => a[i] + r[i] * y,
+            Tol::Mixed(a, r) => a[i] + r[i] * y,
+        }
+    }
+}
+
+fn resolve<'a>(atol: &'a Tolerance, rtol: &'a Tolerance, n: usize) -> Tol<'a> {
+    match (atol, rtol) {
+        (Tolerance::Scalar(a), Tolerance::Scalar(r)) => Tol::Scalar(*a, *r),
+        (Tolerance::Vector(a), Tolerance::Vector(r)) => Tol::Vector(a, r),
+        _ => {
+            let expand = |t: &Tolerance| match t {
+                Tolerance::Scalar(v) => vec![*v; n],
+                Tolerance::Vector(v) => v.clone(),
+            };
+            Tol::Mixed(expand(atol), expand(rtol))
+        }
+    }
+}
+
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Hairer's `HINIT`: a first step from `‖y0‖`, `‖f0‖` and a difference estimate of `‖y''‖`
+/// (one extra evaluation of `f`). `f1`, `y1` are scratch.
+#[allow(clippy::too_many_arguments)]
+fn hinit<S: State, F: FnMut(f64, &S, &mut S)>(
+    f: &mut F,
+    x: f64,
+    y: &S,
+    posneg: f64,
+    f0: &S,
+    f1: &mut S,
+    y1: &mut S,
+    hmax: f64,
+    tol: &Tol,
+) -> f64 {
+    const IORD: f64 = 5.0;
+    let (ys, f0s) = (y.as_slice(), f0.as_slice());
+    let n = ys.len();
+    let (mut dnf, mut dny) = (0.0, 0.0);
+    for i in 0..n {
+        let sk = tol.sk(i, ys[i].abs());
+        dnf += (f0s[i] / sk).powi(2);
+        dny += (ys[i] / sk).powi(2);
+    }
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1.0e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    h = h.min(hmax);
+    h = h.abs() * posneg;
+    {
+        let y1s = y1.as_mut_slice();
+        for i in 0..n {
+            y1s[i] = ys[i] + h * f0s[i];
+        }
+    }
+    f(x + h, y1, f1);
+    let f1s = f1.as_slice();
+    let mut der2: f64 = 0.0;
+    for i in 0..n {
+        let sk = tol.sk(i, ys[i].abs());
+        der2 += ((f1s[i] - f0s[i]) / sk).powi(2);
+    }
+    der2 = der2.sqrt() / h;
+    let der12 = der2.abs().max(dnf.sqrt());
+    let h1 = if der12 <= 1e-15 {
+        (1.0e-6f64).max(h.abs() * 1.0e-3)
+    } else {
+        (0.01 / der12).powf(1.0 / IORD)
+    };
+    let h = (100.0 * h.abs()).min(h1).min(hmax);
+    if h.is_nan() {
+        1.0e-6 * posneg
+    } else {
+        h.abs() * posneg
+    }
+}
+
+/// Integrates `y' = f(t, y)`, `y(t0) = y0`, from `t0` to `tf` (either direction) with
+/// Hairer's DOPRI5: Dormand–Prince 5(4), FSAL, RMS error norm with
+/// `sk_i = atol_i + rtol_i·max(|y_i|, |y_new,i|)`, PI (Lund-stabilised) step control,
+/// `HINIT`, the stretch of the last step onto `tf`, and the stiffness test.
+///
+/// `f(t, y, dy)` writes `y'` into `dy`. Step counts equal those of Hairer's `dopri5.f` for
+/// the same problem and parameters; see [`Stats`] for how they are counted.
+///
+/// ```
+/// use dopri::{integrate, Options};
+/// // y'' = −y as a first-order system, one period.
+/// let sol = integrate(|_t, y: &[f64; 2], dy: &mut [f64; 2]| { dy[0] = y[1]; dy[1] = -y[0]; },
+///     0.0, &[1.0, 0.0], std::f64::consts::TAU, &Options::default().rtol(1e-10).atol(1e-10))?;
+/// let (_, y) = sol.last();
+/// assert!((y[0] - 1.0).abs() < 1e-8);
+/// # Ok::<(), dopri::Error>(())
+/// ```
+pub fn integrate<S: State, F: FnMut(f64, &S, &mut S)>(
+    f: F,
+    t0: f64,
+    y0: &S,
+    tf: f64,
+    opts: &Options,
+) -> Result<Solution<S>, Error> {
+    integrate_with_events(f, t0, y0, tf, opts, &mut [])
+}
+
+/// [`integrate`] with event functions (see [`Event`]): zeros are located on the dense
+/// output, reported in time order in [`Solution::events`]; a terminal event ends the
+/// solution exactly at its zero (the final state is the dense value there).
+pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
+    mut f: F,
+    t0: f64,
+    y0: &S,
+    tf: f64,
+    opts: &Options,
+    events: &mut [Event<'_, S>],
+) -> Result<Solution<S>, Error> {
+    let n = y0.len();
+    opts.validate(t0, tf, n)?;
+    if !all_finite(y0.as_slice()) {
+        return Err(Error::NonFinite { t: t0 });
+    }
+    let tol = resolve(&opts.atol, &opts.rtol, n);
+    let posneg = if tf > t0 { 1.0 } else { -1.0 };
+    let hmax = opts.max_step.unwrap_or(tf - t0).abs();
+    let nmax = opts.max_steps;
+    let uround = opts.uround;
+    let safe = opts.safety;
+    let beta = opts.beta;
+    let expo1 = 0.2 - beta * 0.75;
+    let facc1 = 1.0 / opts.fac_min;
+    let facc2 = 1.0 / opts.fac_max;
+    let nstiff = if opts.stiffness == Stiffness::Ignore {
+        0
+    } else {
+        opts.nstiff
+    };
+    let fixed = opts.fixed_step;
+
+    // Work arrays: allocated once, never per step.
+    let mut y = y0.clone();
+    let mut k1 = y0.zeros_like();
+    let mut k2 = y0.zeros_like();
+    let mut k3 = y0.zeros_like();
+    let mut k4 = y0.zeros_like();
+    let mut k5 = y0.zeros_like();
+    let mut k6 = y0.zeros_like();
+    let mut k7 = y0.zeros_like();
+    let mut y1 = y0.zeros_like();
+    let mut ysti = y0.zeros_like();
+    let mut tmp = y0.zeros_like();
+
+    let need_con = opts.dense
+        || !events.is_empty()
+        || matches!(opts.output, Output::Times(_))
+        || matches!(opts.output, Output::Refine(k) if k > 1);
+    let mut con = if need_con {
+        vec![0.0; 5 * n]
+    } else {
+        Vec::new()
+    };
+
+    let mut stats = Stats::default();
+    let mut f_calls = 0usize;
+    let mut x = t0;
+    f(x, &y, &mut k1);
+    f_calls += 1;
+    if !all_finite(k1.as_slice()) {
+        return Err(Error::NonFinite { t: t0 });
+    }
+    let mut h = match (fixed, opts.h0) {
+        (Some(hf), _) => hf.abs() * posneg,
+        (None, Some(h0)) => h0.abs() * posneg,
+        (None, None) => {
+            f_calls += 1;
+            hinit(&mut f, x, &y, posneg, &k1, &mut k2, &mut y1, hmax, &tol)
+        }
+    };
+    // Hairer: NFCN = NFCN + 2 here, whether or not HINIT was called.
+    stats.nfev += 2;
+
+    // Output set-up.
+    let mut times: Vec<f64> = Vec::new();
+    let mut states: Vec<S> = Vec::new();
+    let out_times: &[f64] = match &opts.output {
+        Output::Times(ts) => ts,
+        _ => &[],
+    };
+    let mut next_out = 0usize;
+    match &opts.output {
+        Output::Times(_) => {
+            while next_out < out_times.len() && out_times[next_out] == t0 {
+                times.push(t0);
+                states.push(y.clone());
+                next_out += 1;
+            }
+        }
+        _ => {
+            times.push(t0);
+            states.push(y.clone());
+        }
+    }
+    let refine = match opts.output {
+        Output::Refine(k) => k.max(1),
+        _ => 1,
+    };
+    let mut dense = opts.dense.then(DenseStore::default);
+
+    // Events: values at the start of the current step.
+    let mut g_old: Vec<f64> = events.iter_mut().map(|e| (e.g)(t0, &y)).collect();
+    let mut g_new: Vec<f64> = vec![0.0; events.len()];
+    let mut hits: Vec<EventHit<S>> = Vec::new();
+    let mut step_hits: Vec<(f64, usize, crate::Direction)> = Vec::new();
+    let mut terminal: Option<usize> = None;
+
+    let mut facold: f64 = 1.0e-4;
+    let mut reject = false;
+    let mut last = false;
+    let mut hlamb = 0.0;
+    let mut iasti = 0usize;
+    let mut nonsti = 0usize;
+    let mut stiff_at = None;
+    let mut nonfinite = false;
+    let t_end;
+
+    loop {
+        if stats.nstep > nmax {
+            return Err(Error::TooManySteps { t: x, max: nmax });
+        }
+        if 0.1 * h.abs() <= x.abs() * uround || h == 0.0 {
+            return Err(if nonfinite {
+                Error::NonFinite { t: x }
+            } else {
+                Error::StepTooSmall { t: x, h }
+            });
+        }
+        if (x + 1.01 * h - tf) * posneg > 0.0 {
+            h = tf - x;
+            last = true;
+        }
+        stats.nstep += 1;
+
+        // The stages, in Hairer's order of operations.
+        {
+            let (ys, k1s) = (y.as_slice(), k1.as_slice());
+            let y1s = y1.as_mut_slice();
+            for i in 0..n {
+                y1s[i] = ys[i] + h * A21 * k1s[i];
+            }
+        }
+        f(x + C2 * h, &y1, &mut k2);
+        {
+            let (ys, k1s, k2s) = (y.as_slice(), k1.as_slice(), k2.as_slice());
+            let y1s = y1.as_mut_slice();
+            for i in 0..n {
+                y1s[i] = ys[i] + h * (A31 * k1s[i] + A32 * k2s[i]);
+            }
+        }
+        f(x + C3 * h, &y1, &mut k3);
+        {
+            let (ys, k1s, k2s, k3s) = (y.as_slice(), k1.as_slice(), k2.as_slice(), k3.as_slice());
+            let y1s = y1.as_mut_slice();
+            for i in 0..n {
+                y1s[i] = ys[i] + h * (A41 * k1s[i] + A42 * k2s[i] + A43 * k3s[i]);
+            }
+        }
+        f(x + C4 * h, &y1, &mut k4);
+        {
+            let (ys, k1s, k2s, k3s, k4s) = (
+                y.as_slice(),
+                k1.as_slice(),
+                k2.as_slice(),
+                k3.as_slice(),
+                k4.as_slice(),
+            );
+            let y1s = y1.as_mut_slice();
+            for i in 0..n {
+                y1s[i] = ys[i] + h * (A51 * k1s[i] + A52 * k2s[i] + A53 * k3s[i] + A54 * k4s[i]);
+            }
+        }
+        f(x + C5 * h, &y1, &mut k5);
+        {
+            let (ys, k1s, k2s, k3s, k4s, k5s) = (
+                y.as_slice(),
+                k1.as_slice(),
+                k2.as_slice(),
+                k3.as_slice(),
+                k4.as_slice(),
+                k5.as_slice(),
+            );
+            let yss = ysti.as_mut_slice();
+            for i in 0..n {
+                yss[i] = ys[i]
+                    + h * (A61 * k1s[i]
+                        + A62 * k2s[i]
+                        + A63 * k3s[i]
+                        + A64 * k4s[i]
+                        + A65 * k5s[i]);
+            }
+        }
+        let xph = x + h;
+        f(xph, &ysti, &mut k6);
+        {
+            let (ys, k1s, k3s, k4s, k5s, k6s) = (
+                y.as_slice(),
+                k1.as_slice(),
+                k3.as_slice(),
+                k4.as_slice(),
+                k5.as_slice(),
+                k6.as_slice(),
+            );
+            let y1s = y1.as_mut_slice();
+            for i in 0..n {
+                y1s[i] = ys[i]
+                    + h * (A71 * k1s[i]
+                        + A73 * k3s[i]
+                        + A74 * k4s[i]
+                        + A75 * k5s[i]
+                        + A76 * k6s[i]);
+            }
+        }
+        f(xph, &y1, &mut k7);
+        stats.nfev += 6;
+        f_calls += 6;
+
+        // Error estimate: RMS of e_i / sk_i.
+        let err = {
+            let (ys, y1s) = (y.as_slice(), y1.as_slice());
+            let (k1s, k3s, k4s, k5s, k6s, k7s) = (
+                k1.as_slice(),
+                k3.as_slice(),
+                k4.as_slice(),
+                k5.as_slice(),
+                k6.as_slice(),
+                k7.as_slice(),
+            );
+            let mut err = 0.0;
+            for i in 0..n {
+                let e = (E1 * k1s[i]
+                    + E3 * k3s[i]
+                    + E4 * k4s[i]
+                    + E5 * k5s[i]
+                    + E6 * k6s[i]
+                    + E7 * k7s[i])
+                    * h;
+                let sk = tol.sk(i, ys[i].abs().max(y1s[i].abs()));
+                err += (e / sk) * (e / sk);
+            }
+            (err / n as f64).sqrt()
+        };
+        nonfinite = !err.is_finite();
+
+        let accepted = if fixed.is_some() {
+            !nonfinite
+        } else {
+            err <= 1.0
+        };
+        let fac11 = err.powf(expo1);
+        let fac = facc2.max(facc1.min(fac11 / facold.powf(beta) / safe));
+        let mut hnew = h / fac;
+
+        if accepted {
+            facold = err.max(1.0e-4);
+            stats.naccept += 1;
+
+            // Stiffness detection (Hairer, §IV.2): h·λ estimated from the last two stages.
+            if nstiff > 0 && (stats.naccept % nstiff == 0 || iasti > 0) {
+                let (k7s, k6s, y1s, yss) =
+                    (k7.as_slice(), k6.as_slice(), y1.as_slice(), ysti.as_slice());
+                let (mut stnum, mut stden) = (0.0, 0.0);
+                for i in 0..n {
+                    stnum += (k7s[i] - k6s[i]).powi(2);
+                    stden += (y1s[i] - yss[i]).powi(2);
+                }
+                if stden > 0.0 {
+                    hlamb = h * (stnum / stden).sqrt();
+                }
+                if hlamb > 3.25 {
+                    nonsti = 0;
+                    iasti += 1;
+                    if iasti == 15 {
+                        match opts.stiffness {
+                            Stiffness::Error => return Err(Error::Stiff { t: x }),
+                            _ => {
+                                stiff_at.get_or_insert(x);
+                            }
+                        }
+                    }
+                } else {
+                    nonsti += 1;
+                    if nonsti == 6 {
+                        iasti = 0;
+                    }
+                }
+            }
+
+            if need_con {
+                let (ys, y1s) = (y.as_slice(), y1.as_slice());
+                let (k1s, k3s, k4s, k5s, k6s, k7s) = (
+                    k1.as_slice(),
+                    k3.as_slice(),
+                    k4.as_slice(),
+                    k5.as_slice(),
+                    k6.as_slice(),
+                    k7.as_slice(),
+                );
+                let (c0, rest) = con.split_at_mut(n);
+                let (c1, rest) = rest.split_at_mut(n);
+                let (c2, rest) = rest.split_at_mut(n);
+                let (c3, c4) = rest.split_at_mut(n);
+                for i in 0..n {
+                    let ydiff = y1s[i] - ys[i];
+                    let bspl = h * k1s[i] - ydiff;
+                    c0[i] = ys[i];
+                    c1[i] = ydiff;
+                    c2[i] = bspl;
+                    c3[i] = -h * k7s[i] + ydiff - bspl;
+                    c4[i] = h
+                        * (D1 * k1s[i]
+                            + D3 * k3s[i]
+                            + D4 * k4s[i]
+                            + D5 * k5s[i]
+                            + D6 * k6s[i]
+                            + D7 * k7s[i]);
+                }
+            }
+
+            // FSAL: the last stage becomes the first of the next step.
+            std::mem::swap(&mut k1, &mut k7);
+            std::mem::swap(&mut y, &mut y1);
+            let xold = x;
+            // Hairer sets X = XPH; on the last step we land on tf exactly (x + (tf − x) can
+            // differ from tf in the last bit), so the final output time is tf itself.
+            x = if last { tf } else { xph };
+
+            // Events on this step.
+            let mut stop_at: Option<f64> = None;
+            if !events.is_empty() {
+                step_hits.clear();
+                for (j, ev) in events.iter_mut().enumerate() {
+                    g_new[j] = (ev.g)(x, &y);
+                    if let Some(dir) = crossing(g_old[j], g_new[j], ev.direction) {
+                        let tol_t = 0.5e-12 * xold.abs().max(x.abs());
+                        let g = &mut ev.g;
+                        let te = brent(
+                            |t| {
+                                interp(&con, n, (t - xold) / h, tmp.as_mut_slice());
+                                g(t, &tmp)
+                            },
+                            xold,
+                            x,
+                            g_old[j],
+                            g_new[j],
+                            tol_t,
+                        );
+                        step_hits.push((te, j, dir));
+                    }
+                }
+                step_hits.sort_by(|a, b| ((a.0 - b.0) * posneg).total_cmp(&0.0));
+                for &(te, j, dir) in step_hits.iter() {
+                    let is_terminal = events[j].terminal;
+                    let ye = if te == x {
+                        y.clone()
+                    } else {
+                        let mut ye = y.zeros_like();
+                        interp(&con, n, (te - xold) / h, ye.as_mut_slice());
+                        ye
+                    };
+                    hits.push(EventHit {
+                        index: j,
+                        t: te,
+                        y: ye,
+                        direction: dir,
+                        terminal: is_terminal,
+                    });
+                    if is_terminal {
+                        terminal = Some(hits.len() - 1);
+                        stop_at = Some(te);
+                        break;
+                    }
+                }
+                std::mem::swap(&mut g_old, &mut g_new);
+            }
+            let t_stop = stop_at.unwrap_or(x);
+
+            // Output points of this step.
+            match &opts.output {
+                Output::Times(_) => {
+                    while next_out < out_times.len()
+                        && (out_times[next_out] - t_stop) * posneg <= 0.0
+                    {
+                        let t = out_times[next_out];
+                        let mut yo = y.zeros_like();
+                        if t == x {
+                            yo = y.clone();
+                        } else {
+                            interp(&con, n, (t - xold) / h, yo.as_mut_slice());
+                        }
+                        times.push(t);
+                        states.push(yo);
+                        next_out += 1;
+                    }
+                }
+                _ => {
+                    for j in 1..refine {
+                        let t = xold + h * (j as f64 / refine as f64);
+                        if (t - t_stop) * posneg >= 0.0 {
+                            break;
+                        }
+                        let mut yo = y.zeros_like();
+                        interp(&con, n, j as f64 / refine as f64, yo.as_mut_slice());
+                        times.push(t);
+                        states.push(yo);
+                    }
+                    if stop_at.is_none() {
+                        times.push(x);
+                        states.push(y.clone());
+                    }
+                }
+            }
+            if let Some(d) = dense.as_mut() {
+                d.seg_t.push(xold);
+                d.seg_h.push(h);
+                d.coef.extend_from_slice(&con);
+            }
+            if let Some(te) = stop_at {
+                let ye = terminal
+                    .and_then(|i| hits.get(i))
+                    .map(|e| e.y.clone())
+                    .unwrap_or_else(|| y.clone());
+                if times.last() != Some(&te) {
+                    times.push(te);
+                    states.push(ye.clone());
+                }
+                y = ye;
+                t_end = te;
+                h = hnew;
+                break;
+            }
+
+            if last {
+                h = hnew;
+                t_end = x;
+                break;
+            }
+            if fixed.is_some() {
+                hnew = h;
+            } else {
+                if hnew.abs() > hmax {
+                    hnew = posneg * hmax;
+                }
+                if reject {
+                    hnew = posneg * hnew.abs().min(h.abs());
+                }
+            }
+            reject = false;
+        } else {
+            hnew = h / facc1.min(fac11 / safe);
+            reject = true;
+            if stats.naccept >= 1 {
+                stats.nreject += 1;
+            }
+            last = false;
+        }
+        h = hnew;
+    }
+
+    Ok(Solution {
+        t0,
+        y0: y0.clone(),
+        t_end,
+        y_end: y,
+        times,
+        states,
+        dense,
+        stats,
+        f_calls,
+        events: hits,
+        terminal,
+        stiff_at,
+        h_next: h,
+    })
+}

@@ -1,0 +1,226 @@
+//! The result of an integration: output points, statistics, dense output, events.
+#![allow(
+    clippy::float_cmp,
+    reason = "exact comparisons are intended: they mirror Hairer's code (step ends, tf == t0, a == c in Brent)"
+)]
+
+use crate::{Error, EventHit, State};
+
+/// Hairer's integration statistics (`IWORK(17..20)` of DOPRI5).
+///
+/// * `nfev` (NFCN): `2 + 6·nstep` — Hairer adds 2 before the first step (the evaluation at
+///   `t0` and the one inside `HINIT`) *even when an initial step is given* and `HINIT` is not
+///   called, then 6 per step (FSAL: the 7th stage of a step is the 1st of the next). The
+///   number of calls actually made is [`Solution::f_calls`].
+/// * `nstep` (NSTEP): every step attempted, accepted or rejected.
+/// * `naccept` (NACCPT): accepted steps.
+/// * `nreject` (NREJCT): rejected steps, *not counting rejections before the first
+///   accepted step* (Hairer's rule), so `nstep ≥ naccept + nreject`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Stats {
+    /// Function evaluations as Hairer counts them.
+    pub nfev: usize,
+    /// Steps attempted.
+    pub nstep: usize,
+    /// Steps accepted.
+    pub naccept: usize,
+    /// Steps rejected after the first accepted one.
+    pub nreject: usize,
+}
+
+/// Dense-output store: per accepted step, its start, its (signed) size and Hairer's five
+/// `CONT` coefficient vectors, flat.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct DenseStore {
+    pub(crate) seg_t: Vec<f64>,
+    pub(crate) seg_h: Vec<f64>,
+    pub(crate) coef: Vec<f64>,
+}
+
+/// Shampine's continuous extension (Hairer's `CONTD5`) at `s = (t − t_old)/h`.
+#[inline(always)]
+pub(crate) fn interp(con: &[f64], n: usize, s: f64, out: &mut [f64]) {
+    let s1 = 1.0 - s;
+    let (c0, rest) = con.split_at(n);
+    let (c1, rest) = rest.split_at(n);
+    let (c2, rest) = rest.split_at(n);
+    let (c3, c4) = rest.split_at(n);
+    for i in 0..n.min(out.len()).min(c4.len()) {
+        out[i] = c0[i] + s * (c1[i] + s1 * (c2[i] + s * (c3[i] + s1 * c4[i])));
+    }
+}
+
+/// Time derivative of [`interp`].
+#[inline(always)]
+pub(crate) fn interp_derivative(con: &[f64], n: usize, s: f64, h: f64, out: &mut [f64]) {
+    let s1 = 1.0 - s;
+    let (_, rest) = con.split_at(n);
+    let (c1, rest) = rest.split_at(n);
+    let (c2, rest) = rest.split_at(n);
+    let (c3, c4) = rest.split_at(n);
+    for i in 0..n.min(out.len()).min(c4.len()) {
+        let q = c3[i] + s1 * c4[i];
+        let r = c2[i] + s * q;
+        let dr = q - s * c4[i];
+        let u = c1[i] + s1 * r;
+        let du = -r + s1 * dr;
+        out[i] = (u + s * du) / h;
+    }
+}
+
+/// The solution of an initial-value problem.
+///
+/// `times()`/`states()` are the output points chosen by [`Output`](crate::Output) (by
+/// default `t0` and the end of every accepted step). With `dense(true)` (the default),
+/// [`eval`](Solution::eval) and [`eval_derivative`](Solution::eval_derivative) give the
+/// solution anywhere in the integrated interval by Shampine's continuous extension (order 4,
+/// exact at the step ends: the value at the final time is the final step's result).
+#[derive(Clone, Debug)]
+pub struct Solution<S> {
+    pub(crate) t0: f64,
+    pub(crate) y0: S,
+    pub(crate) t_end: f64,
+    pub(crate) y_end: S,
+    pub(crate) times: Vec<f64>,
+    pub(crate) states: Vec<S>,
+    pub(crate) dense: Option<DenseStore>,
+    pub(crate) stats: Stats,
+    pub(crate) f_calls: usize,
+    pub(crate) events: Vec<EventHit<S>>,
+    pub(crate) terminal: Option<usize>,
+    pub(crate) stiff_at: Option<f64>,
+    pub(crate) h_next: f64,
+}
+
+impl<S: State> Solution<S> {
+    /// Hairer's statistics (see [`Stats`] for how each is counted).
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+    /// Calls of the right-hand side actually made (`1 + 6·nstep`, plus 1 if `HINIT` ran).
+    pub fn f_calls(&self) -> usize {
+        self.f_calls
+    }
+    /// Output times (see [`Output`](crate::Output)); by default `t0` and every accepted step's end.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+    /// Output states, one per entry of [`times`](Solution::times).
+    pub fn states(&self) -> &[S] {
+        &self.states
+    }
+    /// Final time and state: `tf`, or the time of a terminal event.
+    pub fn last(&self) -> (f64, &S) {
+        (self.t_end, &self.y_end)
+    }
+    /// Start of the integration.
+    pub fn t0(&self) -> f64 {
+        self.t0
+    }
+    /// End of the integration (`tf` or a terminal event's time).
+    pub fn t_end(&self) -> f64 {
+        self.t_end
+    }
+    /// Located event zeros, in time order.
+    pub fn events(&self) -> &[EventHit<S>] {
+        &self.events
+    }
+    /// The event that stopped the integration, if one did.
+    pub fn terminal_event(&self) -> Option<&EventHit<S>> {
+        self.terminal.and_then(|i| self.events.get(i))
+    }
+    /// Start of the step at which Hairer's stiffness test fired for the 15th time, when it
+    /// did and the options said [`Stiffness::Warn`](crate::Stiffness::Warn).
+    pub fn stiff_at(&self) -> Option<f64> {
+        self.stiff_at
+    }
+    /// The step size predicted for a next step (Hairer's `H` on return).
+    pub fn next_step(&self) -> f64 {
+        self.h_next
+    }
+    /// Whether dense output was stored.
+    pub fn has_dense(&self) -> bool {
+        self.dense.is_some()
+    }
+
+    fn locate(&self, t: f64) -> Result<(&DenseStore, usize), Error> {
+        let d = self.dense.as_ref().ok_or(Error::NoDenseOutput)?;
+        let (lo, hi) = if self.t0 <= self.t_end {
+            (self.t0, self.t_end)
+        } else {
+            (self.t_end, self.t0)
+        };
+        if t.is_nan() || t < lo || t > hi || d.seg_t.is_empty() {
+            return Err(Error::OutOfRange {
+                t,
+                start: self.t0,
+                end: self.t_end,
+            });
+        }
+        let forward = self.t_end >= self.t0;
+        let pp = if forward {
+            d.seg_t.partition_point(|&b| b <= t)
+        } else {
+            d.seg_t.partition_point(|&b| b >= t)
+        };
+        Ok((d, pp.saturating_sub(1).min(d.seg_t.len() - 1)))
+    }
+
+    /// Dense output at `t`, or why not ([`Error::NoDenseOutput`], [`Error::OutOfRange`]).
+    pub fn try_eval(&self, t: f64) -> Result<S, Error> {
+        if t == self.t_end {
+            return Ok(self.y_end.clone());
+        }
+        if t == self.t0 {
+            return Ok(self.y0.clone());
+        }
+        let (d, k) = self.locate(t)?;
+        let n = self.y0.len();
+        let mut out = self.y0.zeros_like();
+        let s = (t - d.seg_t[k]) / d.seg_h[k];
+        interp(
+            &d.coef[5 * n * k..5 * n * (k + 1)],
+            n,
+            s,
+            out.as_mut_slice(),
+        );
+        Ok(out)
+    }
+
+    /// Time derivative of the dense output at `t`, or why not.
+    pub fn try_eval_derivative(&self, t: f64) -> Result<S, Error> {
+        let (d, k) = self.locate(t)?;
+        let n = self.y0.len();
+        let mut out = self.y0.zeros_like();
+        let s = (t - d.seg_t[k]) / d.seg_h[k];
+        interp_derivative(
+            &d.coef[5 * n * k..5 * n * (k + 1)],
+            n,
+            s,
+            d.seg_h[k],
+            out.as_mut_slice(),
+        );
+        Ok(out)
+    }
+
+    /// Dense output at `t ∈ [t0, t_end]` (Shampine's continuous extension, Hairer's `CONTD5`).
+    ///
+    /// Never panics: without dense output or outside the interval every component is NaN;
+    /// use [`try_eval`](Solution::try_eval) to get the reason instead.
+    pub fn eval(&self, t: f64) -> S {
+        self.try_eval(t).unwrap_or_else(|_| self.nan_state())
+    }
+
+    /// Time derivative of the dense output at `t` (NaN components when unavailable; see
+    /// [`try_eval_derivative`](Solution::try_eval_derivative)).
+    pub fn eval_derivative(&self, t: f64) -> S {
+        self.try_eval_derivative(t)
+            .unwrap_or_else(|_| self.nan_state())
+    }
+
+    fn nan_state(&self) -> S {
+        let mut s = self.y0.zeros_like();
+        s.as_mut_slice().iter_mut().for_each(|v| *v = f64::NAN);
+        s
+    }
+}
