@@ -1,1 +1,169 @@
-//! ledger (skeleton)
+//! ledger: the printed equations of Arous & Boubaker (2014) as data, each checked against the
+//! model and gait crates, with symbolic consistency checks among the printed equations, a
+//! diagnosis of every failing claim by alternative readings, and parameter plausibility.
+//!
+//! * [`load`] reads `derivations/<paper>/*.toml` ([`data`] documents the schema).
+//! * [`Ledger::check`] judges every claim for a [`gait::Case`] ([`check`] defines residual
+//!   and tolerance; [`eval`] states the binding rule; [`truth`] computes the truth).
+//! * [`consistency`] compares printed equations with each other (exmex differentiation).
+//! * [`Ledger::printed_theta1`] is θ1,d(t) of (15) as a reader computes it from the paper
+//!   alone (the printed chain).
+//!
+//! Verdicts come only from these checks; nothing in this crate lists which claims hold.
+
+pub mod check;
+pub mod consistency;
+pub mod data;
+pub mod eval;
+pub mod expr;
+pub mod plausibility;
+pub mod registry;
+pub mod report;
+pub mod rng;
+pub mod truth;
+
+use std::path::Path;
+
+pub use check::{ReadingInfo, Status, TruthSource, TruthTable, WorstPoint, TOLERANCE};
+pub use data::{At, Claim, ClaimError, LedgerError};
+pub use report::{ClaimResult, ConsistencyResult, Erratum, LedgerReport, PlausibilityResult, ReadingResidual};
+pub use truth::{ModelTruth, SamplingOptions};
+
+use check::judge;
+use eval::{Binder, Definitions, Printed};
+
+/// The loaded claims of one paper.
+#[derive(Clone, Debug)]
+pub struct Ledger {
+    claims: Vec<Claim>,
+    auxiliary: Vec<data::Auxiliary>,
+    errors: Vec<ClaimError>,
+    defs: Definitions,
+}
+
+/// Loads every `*.toml` claims file in `dir`. Claims with errors are kept as
+/// [`ClaimError`]s (reported by [`Ledger::check`]); only unreadable files or invalid TOML
+/// are a [`LedgerError`].
+pub fn load(dir: impl AsRef<Path>) -> Result<Ledger, LedgerError> {
+    Ok(Ledger::from_loaded(data::load_dir(dir.as_ref())?))
+}
+
+impl Ledger {
+    /// Builds a ledger from one claims file's text (`file` names it in messages).
+    pub fn from_str(text: &str, file: &str) -> Result<Ledger, LedgerError> {
+        Ok(Ledger::from_loaded(data::parse_str(text, Path::new(file))?))
+    }
+
+    fn from_loaded(l: data::Loaded) -> Ledger {
+        let defs = Definitions::build(&l.claims);
+        Ledger { claims: l.claims, auxiliary: l.auxiliary, errors: l.errors, defs }
+    }
+
+    /// The claims that loaded.
+    pub fn claims(&self) -> &[Claim] {
+        &self.claims
+    }
+
+    /// Claims that could not be loaded.
+    pub fn errors(&self) -> &[ClaimError] {
+        &self.errors
+    }
+
+    /// Auxiliary expressions (not printed claims).
+    pub fn auxiliary(&self) -> &[data::Auxiliary] {
+        &self.auxiliary
+    }
+
+    /// The printed definitions of derived symbols (for the printed chain).
+    pub fn definitions(&self) -> &Definitions {
+        &self.defs
+    }
+
+    /// Checks every claim against the model and gait crates for `case` (with the default
+    /// sampling: the case itself plus 64 perturbed samples), then the consistency and
+    /// plausibility checks.
+    pub fn check(&self, case: &gait::Case) -> LedgerReport {
+        self.check_with_options(case, &SamplingOptions::default())
+    }
+
+    /// [`Ledger::check`] with explicit sampling options.
+    pub fn check_with_options(&self, case: &gait::Case, opts: &SamplingOptions) -> LedgerReport {
+        let truth = ModelTruth::new(case, opts);
+        let mut rep = self.check_with(&truth);
+        rep.plausibility = plausibility::findings(case);
+        rep
+    }
+
+    /// Judges the claims against any truth source, and runs the consistency checks.
+    pub fn check_with(&self, truth: &dyn TruthSource) -> LedgerReport {
+        let readings = truth.readings();
+        let mut claims = Vec::with_capacity(self.claims.len());
+        for c in &self.claims {
+            let base = judge(c, &c.printed, &self.claims, &self.defs, truth, 0);
+            let mut tried = vec![ReadingResidual { reading: String::new(), residual: base.residual, status: base.status }];
+            let mut holding = Vec::new();
+            if base.status == Status::Fails {
+                for (r, info) in readings.iter().enumerate().skip(1) {
+                    let j = judge(c, &c.printed, &self.claims, &self.defs, truth, r);
+                    if j.status == Status::Holds {
+                        holding.push(info);
+                    }
+                    tried.push(ReadingResidual { reading: info.label.clone(), residual: j.residual, status: j.status });
+                }
+            }
+            let corrected = c.corrected.as_ref().map(|b| judge(c, b, &self.claims, &self.defs, truth, 0));
+            claims.push(ClaimResult {
+                id: c.id.clone(),
+                equation: c.equation.clone(),
+                status: base.status,
+                residual: base.residual,
+                holds_under: check::minimal(&holding),
+                worst_point: base.worst,
+                printed: c.printed_text.clone(),
+                corrected: c.corrected_text.clone(),
+                corrected_status: corrected.as_ref().map(|j| j.status),
+                corrected_residual: corrected.as_ref().map(|j| j.residual),
+                target: c.target.name.clone(),
+                at: c.at,
+                points: base.points,
+                readings: tried,
+                note: c.note.clone(),
+                source: format!("{}:{}", c.file.display(), c.line),
+            });
+        }
+        LedgerReport {
+            claims,
+            consistency: consistency::run(self),
+            plausibility: Vec::new(),
+            errors: self.errors.clone(),
+            readings: readings.iter().map(|r| r.label.clone()).collect(),
+            tolerance: TOLERANCE,
+        }
+    }
+
+    /// Evaluates claim `id` in the printed chain (every derived symbol bound to its printed
+    /// claim) in the truth table `env`. `None` if there is no such claim or it has no value.
+    pub fn printed_chain_value(&self, id: &str, env: &[f64]) -> Option<Vec<f64>> {
+        let c = self.claims.iter().find(|c| c.id == id)?;
+        Binder { defs: &self.defs, printed: Printed::All, env }.body(&c.printed).ok()
+    }
+
+    /// θ1,d(t) of the paper's printed (15), computed as a reader would from the paper alone
+    /// (printed chain: printed M_ij, G_i and their symbolic derivatives, printed M1, H1, K,
+    /// M2, C1, C2, C3, r1, r2), for the parameters of `case` in its own reading.
+    /// Returns `None` if there is no claim `eq15` or the case's truth table cannot be built.
+    pub fn printed_theta1(&self, case: &gait::Case) -> Option<impl Fn(f64) -> f64 + '_> {
+        let env = truth::equilibrium_table(case)?;
+        let c = self.claims.iter().find(|c| c.id == "eq15")?.clone();
+        let tq = registry::Registry::get().quantity("t")?;
+        Some(move |t: f64| {
+            let mut e = env.clone();
+            e[tq] = t;
+            Binder { defs: &self.defs, printed: Printed::All, env: &e }
+                .body(&c.printed)
+                .ok()
+                .and_then(|v| v.first().copied())
+                .unwrap_or(f64::NAN)
+        })
+    }
+}

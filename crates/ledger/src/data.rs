@@ -1,0 +1,411 @@
+//! Loading the claims files (`derivations/<paper>/*.toml`): schema, parsing, and the
+//! per-claim errors that name file, line and id.
+//!
+//! The schema is documented in the header of `derivations/arous-boubaker-2014/claims.toml`
+//! and in the crate README. A claim that does not parse, uses an unknown symbol or names an
+//! unknown target becomes a [`ClaimError`]; the other claims load normally.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::expr::{Expr, ExprError, MatExpr};
+use crate::registry::Registry;
+
+/// Where a claim is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum At {
+    /// Seeded random θ, θ̇, t, with perturbed robot and gait parameters.
+    Random,
+    /// θ = θeq = (π/2, …, π/2), θ̇ = 0 (the paper's "|θeq" constants); t still random.
+    ThetaEq,
+}
+
+/// The body of a claim: its printed (or corrected) expression.
+#[derive(Clone, Debug)]
+pub enum Body {
+    /// One scalar expression per target entry, row-major.
+    Entries(Vec<Expr>),
+    /// One matrix expression whose value has the target's shape.
+    Matrix(MatExpr),
+}
+
+impl Body {
+    /// Every quantity the body reads.
+    pub fn symbols(&self) -> Vec<usize> {
+        match self {
+            Body::Entries(es) => es.iter().flat_map(|e| e.symbols().iter().copied()).collect(),
+            Body::Matrix(m) => m.symbols(),
+        }
+    }
+}
+
+/// What a claim says it equals.
+#[derive(Clone, Debug)]
+pub struct Target {
+    /// The name as written (`M14`, `D`, `eq4_A`).
+    pub name: String,
+    /// Quantity indices of the entries, row-major.
+    pub entries: Vec<usize>,
+    /// Rows × columns of the target.
+    pub shape: (usize, usize),
+    /// Quantity indices of the object whose magnitude scales the residual (the whole family).
+    pub scale: Vec<usize>,
+}
+
+/// One printed formula, loaded.
+#[derive(Clone, Debug)]
+pub struct Claim {
+    /// Stable id (the paper's symbol).
+    pub id: String,
+    /// The paper's equation number.
+    pub equation: String,
+    /// File it was read from.
+    pub file: PathBuf,
+    /// 1-based line of its `[[claim]]` table.
+    pub line: usize,
+    /// What it claims to equal.
+    pub target: Target,
+    /// Where it is evaluated.
+    pub at: At,
+    /// The printed expression.
+    pub printed: Body,
+    /// The printed text, for reports (entries joined by "; ", rows by " | ").
+    pub printed_text: String,
+    /// The correction, if any.
+    pub corrected: Option<Body>,
+    /// Its text.
+    pub corrected_text: Option<String>,
+    /// Judged only where this is > 0.
+    pub condition: Option<Expr>,
+    /// Quantities bound to their printed claims instead of the truth.
+    pub uses_printed: Vec<usize>,
+    /// For target `ddth_cl17`: id of the claim whose printed torque drives the true model.
+    pub torque_from: Option<String>,
+    /// Free-text note.
+    pub note: Option<String>,
+}
+
+/// An auxiliary expression (not a printed claim) used by consistency checks.
+#[derive(Clone, Debug)]
+pub struct Auxiliary {
+    /// Its id (e.g. `V_geom`).
+    pub id: String,
+    /// The expression.
+    pub expr: Expr,
+    /// What it is.
+    pub note: Option<String>,
+}
+
+/// A claim (or auxiliary entry) that could not be loaded; the others still are.
+#[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
+#[error("{file}:{line}: claim `{id}`: {message}")]
+pub struct ClaimError {
+    /// File.
+    pub file: String,
+    /// 1-based line of the claim's table.
+    pub line: usize,
+    /// Claim id (`<missing id>` if it has none).
+    pub id: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Errors that stop loading altogether.
+#[derive(Debug, thiserror::Error)]
+pub enum LedgerError {
+    /// The directory or a file cannot be read.
+    #[error("cannot read {path}: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file is not valid TOML (or lacks the `[[claim]]` array).
+    #[error("{file}: {message}")]
+    Toml {
+        /// The file.
+        file: String,
+        /// The parser's message (with line and column).
+        message: String,
+    },
+    /// The directory holds no `.toml` file.
+    #[error("no claims file (*.toml) in {dir}")]
+    NoFiles {
+        /// The directory.
+        dir: String,
+    },
+}
+
+#[derive(Deserialize)]
+struct RawFile {
+    #[allow(dead_code)]
+    paper: Option<String>,
+    #[serde(default)]
+    claim: Vec<toml::Spanned<toml::Table>>,
+    #[serde(default)]
+    auxiliary: Vec<toml::Spanned<toml::Table>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawClaim {
+    id: String,
+    equation: String,
+    target: String,
+    printed: toml::Value,
+    form: Option<String>,
+    at: Option<At>,
+    condition: Option<String>,
+    #[serde(default)]
+    uses_printed: Vec<String>,
+    #[serde(default)]
+    aliases: HashMap<String, String>,
+    corrected: Option<toml::Value>,
+    torque_from: Option<String>,
+    note: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAux {
+    id: String,
+    expr: String,
+    note: Option<String>,
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// Resolves a target name: a quantity or a family.
+fn resolve_target(name: &str) -> Option<Target> {
+    let reg = Registry::get();
+    if let Some(q) = reg.quantity(name) {
+        let fam = reg.family_of(q);
+        return Some(Target {
+            name: name.to_string(),
+            entries: vec![q],
+            shape: (1, 1),
+            scale: (fam.offset..fam.offset + fam.len()).collect(),
+        });
+    }
+    let fam = reg.family(name)?;
+    let all: Vec<usize> = (fam.offset..fam.offset + fam.len()).collect();
+    Some(Target { name: name.to_string(), entries: all.clone(), shape: (fam.rows, fam.cols), scale: all })
+}
+
+fn body_from(
+    value: &toml::Value,
+    form: Option<&str>,
+    target: &Target,
+    aliases: &HashMap<String, String>,
+) -> Result<(Body, String), String> {
+    let err = |e: ExprError, t: &str| format!("expression `{t}` {e}");
+    match (form, value) {
+        (Some("matrix"), toml::Value::String(s)) => {
+            let m = MatExpr::parse(s, aliases).map_err(|e| err(e, s))?;
+            // Dry run with harmless values to catch shape errors now.
+            let v = m.eval_with(&mut |_| 0.5).map_err(|e| err(e, s))?;
+            if (v.nrows(), v.ncols()) != target.shape {
+                return Err(format!(
+                    "matrix expression has shape {}×{}, target `{}` is {}×{}",
+                    v.nrows(),
+                    v.ncols(),
+                    target.name,
+                    target.shape.0,
+                    target.shape.1
+                ));
+            }
+            Ok((Body::Matrix(m), s.clone()))
+        }
+        (Some("matrix"), _) => Err("form = \"matrix\" needs one string".into()),
+        (Some(f), _) if f != "scalar" && f != "entries" => Err(format!("unknown form `{f}`")),
+        (_, v) => {
+            let mut texts: Vec<String> = Vec::new();
+            let mut rows_txt: Vec<String> = Vec::new();
+            match v {
+                toml::Value::String(s) => {
+                    texts.push(s.clone());
+                    rows_txt.push(s.clone());
+                }
+                toml::Value::Array(a) => {
+                    for item in a {
+                        match item {
+                            toml::Value::String(s) => {
+                                texts.push(s.clone());
+                                rows_txt.push(s.clone());
+                            }
+                            toml::Value::Array(row) => {
+                                let mut r = Vec::new();
+                                for x in row {
+                                    let s = x.as_str().ok_or("matrix entries must be strings")?;
+                                    texts.push(s.to_string());
+                                    r.push(s.to_string());
+                                }
+                                rows_txt.push(r.join(", "));
+                            }
+                            _ => return Err("entries must be strings".into()),
+                        }
+                    }
+                }
+                _ => return Err("`printed` must be a string or an array of strings".into()),
+            }
+            if texts.len() != target.entries.len() {
+                return Err(format!(
+                    "{} entries written, target `{}` has {}",
+                    texts.len(),
+                    target.name,
+                    target.entries.len()
+                ));
+            }
+            let mut es = Vec::new();
+            for t in &texts {
+                es.push(Expr::parse(t, aliases).map_err(|e| err(e, t))?);
+            }
+            Ok((Body::Entries(es), rows_txt.join(" | ")))
+        }
+    }
+}
+
+fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, ClaimError> {
+    let id_guess = table.get("id").and_then(|v| v.as_str()).unwrap_or("<missing id>").to_string();
+    let fail = |message: String| ClaimError { file: file.display().to_string(), line, id: id_guess.clone(), message };
+    let raw: RawClaim = toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| fail(e.message().to_string()))?;
+    let target = resolve_target(&raw.target).ok_or_else(|| fail(format!("unknown target `{}`", raw.target)))?;
+    let (printed, printed_text) =
+        body_from(&raw.printed, raw.form.as_deref(), &target, &raw.aliases).map_err(|m| fail(format!("printed: {m}")))?;
+    let (corrected, corrected_text) = match &raw.corrected {
+        None => (None, None),
+        Some(v) => {
+            let (b, t) = body_from(v, raw.form.as_deref(), &target, &raw.aliases)
+                .map_err(|m| fail(format!("corrected: {m}")))?;
+            (Some(b), Some(t))
+        }
+    };
+    let condition = match &raw.condition {
+        None => None,
+        Some(c) => Some(Expr::parse(c, &raw.aliases).map_err(|e| fail(format!("condition `{c}` {e}")))?),
+    };
+    let reg = Registry::get();
+    let mut uses_printed = Vec::new();
+    for name in &raw.uses_printed {
+        let name = raw.aliases.get(name).unwrap_or(name);
+        if let Some(q) = reg.quantity(name) {
+            uses_printed.push(q);
+        } else if let Some(f) = reg.family(name) {
+            uses_printed.extend(f.offset..f.offset + f.len());
+        } else {
+            return Err(fail(format!("uses_printed: unknown symbol `{name}`")));
+        }
+    }
+    if target.name == "ddth_cl17" && raw.torque_from.is_none() {
+        return Err(fail("target `ddth_cl17` needs `torque_from` (the claim of the control law)".into()));
+    }
+    Ok(Claim {
+        id: raw.id,
+        equation: raw.equation,
+        file: file.to_path_buf(),
+        line,
+        target,
+        at: raw.at.unwrap_or(At::Random),
+        printed,
+        printed_text,
+        corrected,
+        corrected_text,
+        condition,
+        uses_printed,
+        torque_from: raw.torque_from,
+        note: raw.note,
+    })
+}
+
+/// Everything read from a claims directory.
+#[derive(Clone, Debug, Default)]
+pub struct Loaded {
+    /// The claims that loaded, in file order.
+    pub claims: Vec<Claim>,
+    /// Auxiliary expressions.
+    pub auxiliary: Vec<Auxiliary>,
+    /// Claims that could not be loaded.
+    pub errors: Vec<ClaimError>,
+}
+
+/// Parses one claims file's text (`file` is used in messages only).
+pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
+    let raw: RawFile = toml::from_str(text)
+        .map_err(|e| LedgerError::Toml { file: file.display().to_string(), message: e.to_string() })?;
+    let mut out = Loaded::default();
+    for sp in raw.claim {
+        let line = line_of(text, sp.span().start);
+        match claim_from(sp.into_inner(), file, line) {
+            Ok(c) => {
+                if out.claims.iter().any(|o| o.id == c.id) {
+                    out.errors.push(ClaimError {
+                        file: file.display().to_string(),
+                        line,
+                        id: c.id.clone(),
+                        message: "duplicate id".into(),
+                    });
+                } else {
+                    out.claims.push(c);
+                }
+            }
+            Err(e) => out.errors.push(e),
+        }
+    }
+    for sp in raw.auxiliary {
+        let line = line_of(text, sp.span().start);
+        let table = sp.into_inner();
+        let id = table.get("id").and_then(|v| v.as_str()).unwrap_or("<missing id>").to_string();
+        let fail = |message: String| ClaimError { file: file.display().to_string(), line, id: id.clone(), message };
+        let parsed: Result<RawAux, _> = toml::Value::Table(table).try_into();
+        match parsed {
+            Err(e) => out.errors.push(fail(e.message().to_string())),
+            Ok(a) => match Expr::parse(&a.expr, &HashMap::new()) {
+                Ok(expr) => out.auxiliary.push(Auxiliary { id: a.id, expr, note: a.note }),
+                Err(e) => out.errors.push(fail(format!("expression `{}` {e}", a.expr))),
+            },
+        }
+    }
+    Ok(out)
+}
+
+/// Reads every `*.toml` file of `dir` (sorted by name).
+pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
+    let io = |source| LedgerError::Io { path: dir.display().to_string(), source };
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(io)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(LedgerError::NoFiles { dir: dir.display().to_string() });
+    }
+    let mut all = Loaded::default();
+    for f in files {
+        let text = std::fs::read_to_string(&f)
+            .map_err(|source| LedgerError::Io { path: f.display().to_string(), source })?;
+        let l = parse_str(&text, &f)?;
+        for c in l.claims {
+            if all.claims.iter().any(|o| o.id == c.id) {
+                all.errors.push(ClaimError {
+                    file: f.display().to_string(),
+                    line: c.line,
+                    id: c.id.clone(),
+                    message: "duplicate id (already defined in another file)".into(),
+                });
+            } else {
+                all.claims.push(c);
+            }
+        }
+        all.auxiliary.extend(l.auxiliary);
+        all.errors.extend(l.errors);
+    }
+    Ok(all)
+}

@@ -1,0 +1,216 @@
+//! What the ledger reports: per-claim results, consistency and plausibility findings, the
+//! errata, and a terminal table.
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use crate::check::{Status, WorstPoint};
+use crate::data::{At, ClaimError};
+
+/// A claim's residual under one reading (the evidence behind `holds_under`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReadingResidual {
+    /// Reading label ("" = base).
+    pub reading: String,
+    /// Residual under it.
+    pub residual: f64,
+    /// Status under it.
+    pub status: Status,
+}
+
+/// The verdict on one printed claim.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ClaimResult {
+    /// Stable id.
+    pub id: String,
+    /// Equation number.
+    pub equation: String,
+    /// Status in the base reading.
+    pub status: Status,
+    /// Residual in the base reading.
+    pub residual: f64,
+    /// Minimal alternative readings under which a failing claim holds (empty if it holds in
+    /// the base reading or under none).
+    pub holds_under: Vec<String>,
+    /// The worst point in the base reading.
+    pub worst_point: Option<WorstPoint>,
+    /// The printed expression.
+    pub printed: String,
+    /// The correction, if the data file gives one.
+    pub corrected: Option<String>,
+    /// Status of the correction in the base reading.
+    pub corrected_status: Option<Status>,
+    /// Residual of the correction in the base reading.
+    pub corrected_residual: Option<f64>,
+    /// What it claims to equal.
+    pub target: String,
+    /// Where it is evaluated.
+    pub at: At,
+    /// Number of points where it was judged (base reading).
+    pub points: usize,
+    /// Residual under every reading that was tried (all of them for a failing claim).
+    pub readings: Vec<ReadingResidual>,
+    /// The data file's note.
+    pub note: Option<String>,
+    /// File and line of the claim.
+    pub source: String,
+}
+
+/// A symbolic consistency check among the printed equations themselves.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConsistencyResult {
+    /// Id, e.g. `h13~dM13/dth3`.
+    pub id: String,
+    /// What is compared.
+    pub what: String,
+    /// Holds or fails (same tolerance as the claims).
+    pub status: Status,
+    /// Relative residual.
+    pub residual: f64,
+}
+
+/// A plausibility finding about the parameters.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlausibilityResult {
+    /// Id, e.g. `com_inside_link[3]`.
+    pub id: String,
+    /// What is checked.
+    pub what: String,
+    /// Holds or fails.
+    pub status: Status,
+    /// The measured value.
+    pub value: f64,
+    /// The limit it is compared with.
+    pub limit: f64,
+}
+
+/// One erratum: a failing claim, printed beside corrected, with the evidence.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Erratum {
+    /// Claim id.
+    pub id: String,
+    /// Equation number.
+    pub equation: String,
+    /// As printed.
+    pub printed: String,
+    /// The correction (None if the data gives none).
+    pub corrected: Option<String>,
+    /// Whether the correction holds.
+    pub corrected_status: Option<Status>,
+    /// Residual of the printed claim.
+    pub residual: f64,
+    /// Readings under which the printed claim holds.
+    pub holds_under: Vec<String>,
+    /// In words: where it fails and what the diagnosis says.
+    pub evidence: String,
+}
+
+/// Everything the ledger found.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LedgerReport {
+    /// Per-claim verdicts, in file order.
+    pub claims: Vec<ClaimResult>,
+    /// Consistency among the printed equations.
+    pub consistency: Vec<ConsistencyResult>,
+    /// Parameter plausibility.
+    pub plausibility: Vec<PlausibilityResult>,
+    /// Claims that could not be loaded (file, line, id, message).
+    pub errors: Vec<ClaimError>,
+    /// The readings tried, base ("") first.
+    pub readings: Vec<String>,
+    /// The tolerance used.
+    pub tolerance: f64,
+}
+
+fn fmt_res(r: f64) -> String {
+    if r >= f64::MAX { "n/a".into() } else { format!("{r:.1e}") }
+}
+
+impl LedgerReport {
+    /// The errata: every failing claim.
+    pub fn errata(&self) -> Vec<Erratum> {
+        self.claims
+            .iter()
+            .filter(|c| c.status == Status::Fails)
+            .map(|c| {
+                let mut ev = String::new();
+                if let Some(w) = &c.worst_point {
+                    let _ = write!(
+                        ev,
+                        "residual {} at point {} ({}): {} printed {:.6e}, true {:.6e}",
+                        fmt_res(c.residual),
+                        w.point,
+                        w.sample,
+                        w.entry,
+                        w.printed,
+                        w.truth
+                    );
+                } else {
+                    let _ = write!(ev, "no point where the claim could be evaluated");
+                }
+                if c.holds_under.is_empty() {
+                    ev.push_str("; holds under no alternative reading");
+                } else {
+                    let _ = write!(ev, "; holds under {}", c.holds_under.join(" / "));
+                }
+                if let (Some(s), Some(r)) = (c.corrected_status, c.corrected_residual) {
+                    let _ = write!(ev, "; correction {} (residual {})", s.as_str(), fmt_res(r));
+                }
+                Erratum {
+                    id: c.id.clone(),
+                    equation: c.equation.clone(),
+                    printed: c.printed.clone(),
+                    corrected: c.corrected.clone(),
+                    corrected_status: c.corrected_status,
+                    residual: c.residual,
+                    holds_under: c.holds_under.clone(),
+                    evidence: ev,
+                }
+            })
+            .collect()
+    }
+
+    /// A readable terminal table of the claims, then consistency, plausibility and errors.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "{:<10} {:>4}  {:<6} {:>9}  {:<12} holds_under", "claim", "eq", "status", "residual", "correction");
+        for c in &self.claims {
+            let corr = match (c.corrected_status, c.corrected_residual) {
+                (Some(st), Some(r)) => format!("{} {}", st.as_str(), fmt_res(r)),
+                _ => String::new(),
+            };
+            let _ = writeln!(
+                s,
+                "{:<10} {:>4}  {:<6} {:>9}  {:<12} {}",
+                c.id,
+                c.equation,
+                c.status.as_str(),
+                fmt_res(c.residual),
+                corr,
+                c.holds_under.join(" | ")
+            );
+        }
+        let n_fail = self.claims.iter().filter(|c| c.status == Status::Fails).count();
+        let _ = writeln!(s, "{} claims, {} hold, {} fail (tolerance {:.0e})", self.claims.len(), self.claims.len() - n_fail, n_fail, self.tolerance);
+        if !self.consistency.is_empty() {
+            let _ = writeln!(s, "\n{:<22} {:<6} {:>9}  what", "consistency", "status", "residual");
+            for c in &self.consistency {
+                let _ = writeln!(s, "{:<22} {:<6} {:>9}  {}", c.id, c.status.as_str(), fmt_res(c.residual), c.what);
+            }
+        }
+        if !self.plausibility.is_empty() {
+            let _ = writeln!(s, "\n{:<22} {:<6} {:>10} {:>10}  what", "plausibility", "status", "value", "limit");
+            for p in &self.plausibility {
+                let _ = writeln!(s, "{:<22} {:<6} {:>10.4} {:>10.4}  {}", p.id, p.status.as_str(), p.value, p.limit, p.what);
+            }
+        }
+        if !self.errors.is_empty() {
+            let _ = writeln!(s, "\nerrors in the claims data:");
+            for e in &self.errors {
+                let _ = writeln!(s, "  {e}");
+            }
+        }
+        s
+    }
+}
