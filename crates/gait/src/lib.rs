@@ -1,1 +1,32 @@
-//! gait (skeleton)
+//! gait: the reduced model (14) of Arous & Boubaker (2014), its closed-form solution (15) in
+//! every regime, the desired joint trajectories (6)–(9) and the computed-torque closed loop
+//! (16)–(17) on the full nonlinear model.
+//!
+//! * [`case`] — the case file ([`Case`], [`Reading`]).
+//! * [`reduce()`] — (4) + (5)–(9) → (14), computed from the model's M(θeq), ∂G/∂θ(θeq), D_true.
+//! * [`ClosedForm`] — θ1(t), θ̇1(t), θ̈1(t) of (14) with θ1(t0) = θ10, θ1(tf) = θ1f.
+//!
+//! Array indices are 0-based: joint i of the paper is index i − 1.
+
+pub mod case;
+pub mod closed_form;
+pub mod error;
+pub mod reduce;
+
+pub use case::{Case, ControlParams, GaitParams, Projection, Reading, SolverParams, Warning};
+pub use closed_form::{ClosedForm, Coefficients, ReducedBvp, Regime};
+pub use error::{CaseError, GaitError, IllPosed};
+pub use reduce::{Assumptions, Reduced, desired, projection_weights, reduce};
+
+use model::Vector5;
+
+/// The equilibrium point θeq = (π/2, π/2, π/2, π/2, π/2) of Section IV, about which (4) is written.
+pub fn theta_eq() -> Vector5 {
+    Vector5::repeat(std::f64::consts::FRAC_PI_2)
+}
+
+/// Serializes a 5-vector as a JSON/TOML array of 5 numbers.
+pub(crate) fn ser_vector5<S: serde::Serializer>(v: &Vector5, s: S) -> Result<S::Ok, S::Error> {
+    use serde::Serialize;
+    <[f64; 5]>::from(*v).serialize(s)
+}
