@@ -342,3 +342,71 @@ impl Robot {
 fn v2(p: Point<f64>) -> Vector2 {
     Vector2::new(p[0], p[1])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    fn robot(c: Convention) -> Robot {
+        Robot::new(Params::default(), c).expect("Table 1 is valid")
+    }
+
+    #[test]
+    fn at_theta_eq_the_swing_leg_points_up_when_printed_and_hangs_when_hanging() {
+        // DESIGN.md: at θ = π/2 the `printed` swing leg points up, the `hanging` one down.
+        let q = Vector5::from_element(FRAC_PI_2);
+        let l = Params::default().length;
+        let hip_y = l[0] + l[1];
+        for (c, sign) in [(Convention::Printed, 1.0), (Convention::Hanging, -1.0)] {
+            let j = robot(c).joints(&q);
+            // sin/cos of π/2 in f64 are within 1e-16 of exact; lengths are O(1).
+            assert!((j.hip - Vector2::new(0.0, hip_y)).norm() < 1e-15);
+            let ankle = Vector2::new(0.0, hip_y + sign * (l[3] + l[4]));
+            assert!(
+                (j.swing_ankle - ankle).norm() < 1e-15,
+                "{c}: {}",
+                j.swing_ankle
+            );
+        }
+    }
+
+    #[test]
+    fn torque_maps_are_integer_unit_triangular_and_differ_between_conventions() {
+        let (p, h) = (robot(Convention::Printed), robot(Convention::Hanging));
+        for r in [&p, &h] {
+            let d = r.torque_map();
+            assert!(
+                d.iter()
+                    .all(|x| [-1.0, 0.0, 1.0].iter().any(|v| (x - v).abs() < 1e-300))
+            );
+            assert!(
+                d.lower_triangle()
+                    .iter()
+                    .zip(Matrix5::identity().iter())
+                    .all(|(a, b)| {
+                        // below the diagonal D is zero; its diagonal is ±1
+                        (a.abs() - b).abs() < 1e-300
+                    })
+            );
+        }
+        assert!((p.torque_map() - h.torque_map()).amax() > 0.5);
+    }
+
+    #[test]
+    fn forward_dynamics_reports_non_finite_input() {
+        let r = robot(Convention::Printed);
+        let q = Vector5::from_element(1.0);
+        let mut u = Vector5::zeros();
+        u[2] = f64::NAN;
+        assert!(matches!(
+            r.forward_dynamics(&q, &Vector5::zeros(), &u),
+            Err(DynamicsError::NonFinite { .. })
+        ));
+        let bad_q = Vector5::from_element(f64::NAN);
+        assert!(
+            r.forward_dynamics(&bad_q, &Vector5::zeros(), &Vector5::zeros())
+                .is_err()
+        );
+    }
+}
