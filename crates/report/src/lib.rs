@@ -1,1 +1,7 @@
 //! report (skeleton)
+
+// --- report modules (figures, summary, baseline, report writers) ---
+pub mod atomic;
+pub mod figures;
+pub mod style;
+pub mod summary;

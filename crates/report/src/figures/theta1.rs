@@ -1,0 +1,212 @@
+//! Figures 1 and 2: θ₁(t) three ways, and their differences on a log scale.
+
+use super::canvas::{
+    self, Axis, Decor, LegendEntry, Marker, Panel, SeriesStyle, draw_legend, legend_height,
+};
+use super::{Figure, FigureError, check_len, max_abs_diff};
+use crate::style::{self, STYLE, format_value};
+
+/// Input of [`theta1`] and [`theta1_differences`]: θ₁ on one time grid, three ways.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Theta1Input {
+    /// Sample times t (s), ascending.
+    pub t: Vec<f64>,
+    /// The corrected closed-form solution of (14) at `t` (rad).
+    pub closed_form: Vec<f64>,
+    /// The numeric integration of (14) at `t` (rad), e.g. dense output of the integrator.
+    pub numeric: Vec<f64>,
+    /// The paper's printed (15) at `t` (rad); `None` if it cannot be evaluated.
+    pub printed: Option<Vec<f64>>,
+}
+
+impl Theta1Input {
+    fn check(&self, figure: &str) -> Result<(), FigureError> {
+        let n = self.t.len();
+        check_len(figure, "closed_form", n, &self.closed_form)?;
+        check_len(figure, "numeric", n, &self.numeric)?;
+        if let Some(p) = &self.printed {
+            check_len(figure, "printed", n, p)?;
+        }
+        Ok(())
+    }
+}
+
+const FIG1: &str = "fig1_theta1.svg";
+const FIG2: &str = "fig2_theta1_differences.svg";
+
+fn closed_style() -> SeriesStyle {
+    SeriesStyle::solid(style::BLUE)
+}
+fn numeric_style() -> SeriesStyle {
+    SeriesStyle::markers(style::VERMILLION, Marker::Circle).with_marker(Marker::Circle, 16, 0.5)
+}
+fn printed_style() -> SeriesStyle {
+    SeriesStyle::dashed(style::BLUISH_GREEN)
+}
+
+/// Figure 1: θ₁(t) from the corrected closed form (solid), the numeric integration of (14)
+/// (open circles) and the paper's printed (15) (dashed), superimposed.
+pub fn theta1(input: &Theta1Input) -> Result<Figure, FigureError> {
+    input.check(FIG1)?;
+    let mut slices: Vec<&[f64]> = vec![&input.closed_form, &input.numeric];
+    if let Some(p) = &input.printed {
+        slices.push(p);
+    }
+    let (ylo, yhi) = canvas::finite_range(slices).ok_or_else(|| FigureError::NoData {
+        figure: FIG1.to_string(),
+    })?;
+    let (tlo, thi) = canvas::finite_range([input.t.as_slice()]).unwrap_or((0.0, 1.0));
+    let size = (STYLE.width, STYLE.height);
+
+    let mut legend = vec![
+        LegendEntry::new("closed form", closed_style()),
+        LegendEntry::new("numeric (14)", numeric_style()),
+    ];
+    if input.printed.is_some() {
+        legend.push(LegendEntry::new("printed (15)", printed_style()));
+    }
+    let svg = canvas::render(size, |area| {
+        let full = canvas::full(size);
+        let (strip, rest) = full.split_top(legend_height(full.width(), &legend));
+        let x = Axis::linear(tlo, thi, "time t (s)", 6);
+        let y = Axis::linear_data(ylo, yhi, "θ₁ (rad)", 6);
+        let panel = Panel::new(rest, x, y, Decor::default());
+        panel.draw_axes(area)?;
+        panel.series(area, &input.t, &input.closed_form, &closed_style())?;
+        if let Some(p) = &input.printed {
+            panel.series(area, &input.t, p, &printed_style())?;
+        }
+        panel.series(area, &input.t, &input.numeric, &numeric_style())?;
+        draw_legend(area, strip, &legend)
+    })?;
+
+    let numeric_gap = max_abs_diff(&input.closed_form, &input.numeric);
+    let printed_gap = input
+        .printed
+        .as_ref()
+        .and_then(|p| max_abs_diff(p, &input.closed_form));
+    let mut caption = String::from(
+        "θ₁(t) of the reduced model (14): corrected closed form (solid), numeric integration (circles)",
+    );
+    if input.printed.is_some() {
+        caption.push_str(" and the paper's printed (15) (dashed)");
+    }
+    caption.push_str("; the circles should sit on the solid line");
+    if let Some(d) = numeric_gap {
+        caption.push_str(&format!(" (max gap {} rad)", format_value(d)));
+    }
+    if let Some(d) = printed_gap {
+        caption.push_str(&format!(
+            ", and any visible gap to the dashed curve is an error of the printed solution (max {} rad)",
+            format_value(d)
+        ));
+    }
+    caption.push('.');
+    Ok(Figure {
+        file_name: FIG1.to_string(),
+        title: "θ₁(t): closed form, numeric integration and printed (15)".to_string(),
+        caption,
+        svg,
+    })
+}
+
+/// Figure 2: |closed − numeric| and |printed − closed| on a log scale. Exact zeros (e.g. at a
+/// boundary condition) cannot be shown on a log axis; they are drawn as triangles on the
+/// bottom edge of the plot and listed in the legend.
+pub fn theta1_differences(input: &Theta1Input) -> Result<Figure, FigureError> {
+    input.check(FIG2)?;
+    let d_num: Vec<f64> = input
+        .closed_form
+        .iter()
+        .zip(&input.numeric)
+        .map(|(a, b)| (a - b).abs())
+        .collect();
+    let d_pr: Option<Vec<f64>> = input.printed.as_ref().map(|p| {
+        p.iter()
+            .zip(&input.closed_form)
+            .map(|(a, b)| (a - b).abs())
+            .collect()
+    });
+    let mut slices: Vec<&[f64]> = vec![&d_num];
+    if let Some(d) = &d_pr {
+        slices.push(d);
+    }
+    let any_finite = canvas::finite_range(slices.iter().copied()).is_some();
+    if !any_finite {
+        return Err(FigureError::NoData {
+            figure: FIG2.to_string(),
+        });
+    }
+    // All-zero data still gets an axis (1e-16 .. 1, the double-precision range of interest).
+    let (plo, phi) = canvas::positive_range(slices.iter().copied()).unwrap_or((1e-16, 1.0));
+    let zeros = slices
+        .iter()
+        .flat_map(|s| s.iter())
+        .filter(|v| **v == 0.0)
+        .count();
+    let (tlo, thi) = canvas::finite_range([input.t.as_slice()]).unwrap_or((0.0, 1.0));
+
+    let num_style = SeriesStyle::solid(style::VERMILLION);
+    let pr_style = SeriesStyle::dashed(style::BLUISH_GREEN);
+    let zero_style = SeriesStyle::markers(style::GREY, Marker::Triangle);
+    let mut legend = vec![LegendEntry::new("|closed − numeric|", num_style)];
+    if d_pr.is_some() {
+        legend.push(LegendEntry::new("|printed − closed|", pr_style));
+    }
+    if zeros > 0 {
+        legend.push(LegendEntry::new("exact 0 (at axis floor)", zero_style));
+    }
+    let size = (STYLE.width, STYLE.height);
+    let svg = canvas::render(size, |area| {
+        let full = canvas::full(size);
+        let (strip, rest) = full.split_top(legend_height(full.width(), &legend));
+        let x = Axis::linear(tlo, thi, "time t (s)", 6);
+        let y = Axis::log(plo, phi, "absolute difference (rad)");
+        let panel = Panel::new(rest, x, y, Decor::default());
+        panel.draw_axes(area)?;
+        panel.series(area, &input.t, &d_num, &num_style)?;
+        if let Some(d) = &d_pr {
+            panel.series(area, &input.t, d, &pr_style)?;
+        }
+        let floor = panel.y.lo;
+        for s in &slices {
+            for (t, v) in input.t.iter().zip(s.iter()) {
+                if *v == 0.0 && t.is_finite() {
+                    let (px, py) = panel.px(*t, floor);
+                    canvas::draw_marker(
+                        area,
+                        (px, py - canvas::u(STYLE.marker_radius + 1)),
+                        Marker::Triangle,
+                        style::GREY,
+                        canvas::u(STYLE.marker_radius),
+                    )?;
+                }
+            }
+        }
+        draw_legend(area, strip, &legend)
+    })?;
+
+    let mut caption = format!(
+        "Absolute differences between the θ₁(t) solutions on a log scale: closed form vs numeric integration of (14) (max {} rad) shows the solver and closed-form agreement",
+        max_abs_diff(&input.closed_form, &input.numeric).map_or("n/a".to_string(), format_value)
+    );
+    if let Some(d) = &d_pr {
+        let m = d.iter().copied().filter(|v| v.is_finite()).fold(0.0, f64::max);
+        caption.push_str(&format!(
+            "; printed (15) vs closed form (max {} rad) is the error of the printed solution",
+            format_value(m)
+        ));
+    }
+    if zeros > 0 {
+        caption.push_str(&format!(
+            "; {zeros} exact zeros are marked by triangles on the bottom edge"
+        ));
+    }
+    caption.push('.');
+    Ok(Figure {
+        file_name: FIG2.to_string(),
+        title: "θ₁(t): differences between the solutions".to_string(),
+        caption,
+        svg,
+    })
+}
