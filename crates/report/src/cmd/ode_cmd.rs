@@ -1,0 +1,109 @@
+//! `fivelink ode`: integrate a reference problem with the Dormand–Prince integrator.
+
+use clap::Args;
+use serde::Serialize;
+
+use super::{CliError, print_json};
+
+/// Arguments of `fivelink ode`.
+#[derive(Debug, Args)]
+pub struct OdeArgs {
+    /// Problem: arenstorf | vdp | cosine-decay | harmonic | kepler.
+    pub problem: String,
+    /// Relative tolerance.
+    #[arg(long, default_value_t = 1e-6)]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long, default_value_t = 1e-6)]
+    pub atol: f64,
+    /// Initial step (default: Hairer's heuristic).
+    #[arg(long)]
+    pub h0: Option<f64>,
+    /// Final time (default: the problem's own).
+    #[arg(long, allow_hyphen_values = true)]
+    pub tf: Option<f64>,
+    /// ε of vdp.
+    #[arg(long)]
+    pub eps: Option<f64>,
+    /// Eccentricity of kepler.
+    #[arg(long)]
+    pub ecc: Option<f64>,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The JSON of `fivelink ode` (DESIGN.md keys).
+#[derive(Debug, Serialize)]
+pub struct OdeOutput {
+    /// Problem name.
+    pub problem: String,
+    /// Right-hand-side evaluations.
+    pub nfev: usize,
+    /// Steps (accepted + rejected).
+    pub nstep: usize,
+    /// Accepted steps.
+    pub naccept: usize,
+    /// Rejected steps.
+    pub nreject: usize,
+    /// Final time.
+    pub t: f64,
+    /// Final state.
+    pub y: Vec<f64>,
+    /// Exact final state where the problem has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact: Option<Vec<f64>>,
+}
+
+/// Run `fivelink ode`.
+pub fn run(args: &OdeArgs) -> Result<(), CliError> {
+    let mut opts = dopri::Options::default().rtol(args.rtol).atol(args.atol);
+    if let Some(h0) = args.h0 {
+        opts = opts.h0(h0);
+    }
+    let popts = dopri::problems::ProblemOptions {
+        tf: args.tf,
+        eps: args.eps,
+        ecc: args.ecc,
+    };
+    let run = dopri::problems::run(&args.problem, &popts, &opts).map_err(|e| match e {
+        dopri::Error::InvalidOptions(_) => CliError::Input(e.to_string()),
+        _ => CliError::Failed(e.to_string()),
+    })?;
+    let out = OdeOutput {
+        problem: run.name.to_string(),
+        nfev: run.stats.nfev,
+        nstep: run.stats.nstep,
+        naccept: run.stats.naccept,
+        nreject: run.stats.nreject,
+        t: run.t,
+        y: run.y,
+        exact: run.exact,
+    };
+    if args.json {
+        return print_json(&out);
+    }
+    println!(
+        "{}: rtol {:e}, atol {:e}",
+        out.problem, args.rtol, args.atol
+    );
+    println!(
+        "  nfev {}  nstep {}  naccept {}  nreject {}",
+        out.nfev, out.nstep, out.naccept, out.nreject
+    );
+    println!("  t = {}", out.t);
+    println!("  y = {:?}", out.y);
+    if let Some(ex) = &out.exact {
+        let err = out
+            .y
+            .iter()
+            .zip(ex)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        println!("  exact {ex:?}  (max error {err:.3e})");
+    }
+    if let Some(t) = run.stiff_at {
+        println!("  note: Hairer's stiffness test fired at t = {t}");
+    }
+    Ok(())
+}
