@@ -2,7 +2,9 @@
 //! `cargo run -p ledger --example ledger_table [DIR]`.
 
 fn main() {
-    let dir = std::env::args().nth(1).unwrap_or_else(|| "derivations/arous-boubaker-2014".into());
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "derivations/arous-boubaker-2014".into());
     let ledger = match ledger::load(&dir) {
         Ok(l) => l,
         Err(e) => {
@@ -16,7 +18,10 @@ fn main() {
     print!("{}", report.table());
     println!("\nerrata:");
     for e in report.errata() {
-        println!("  {} ({}): printed {} -> corrected {:?}\n      {}", e.id, e.equation, e.printed, e.corrected, e.evidence);
+        println!(
+            "  {} ({}): printed {} -> corrected {:?}\n      {}",
+            e.id, e.equation, e.printed, e.corrected, e.evidence
+        );
     }
     println!("checked in {:.0} ms", elapsed.as_secs_f64() * 1e3);
 }

@@ -41,8 +41,15 @@ pub struct ReadingInfo {
 impl ReadingInfo {
     /// From a label as written by `gait::Reading::label`.
     pub fn from_label(label: &str) -> ReadingInfo {
-        let keys = label.split(',').filter(|s| !s.is_empty()).map(str::to_string).collect();
-        ReadingInfo { label: label.to_string(), keys }
+        let keys = label
+            .split(',')
+            .filter(|s| !s.is_empty())
+            .map(str::to_string)
+            .collect();
+        ReadingInfo {
+            label: label.to_string(),
+            keys,
+        }
     }
 }
 
@@ -88,7 +95,11 @@ impl Status {
         }
     }
     fn from_residual(r: f64, points: usize) -> Status {
-        if points > 0 && r <= TOLERANCE { Status::Holds } else { Status::Fails }
+        if points > 0 && r <= TOLERANCE {
+            Status::Holds
+        } else {
+            Status::Fails
+        }
     }
 }
 
@@ -145,21 +156,41 @@ pub fn judge(
     let mut scale = 0.0f64;
     let mut points = 0;
     let mut worst: Option<WorstPoint> = None;
-    let torque_claim = claim.torque_from.as_ref().and_then(|id| claims.iter().find(|c| &c.id == id));
+    let torque_claim = claim
+        .torque_from
+        .as_ref()
+        .and_then(|id| claims.iter().find(|c| &c.id == id));
     for (p, table) in tables.iter().enumerate() {
         let env = &table.values;
-        let binder = Binder { defs, printed: Printed::Only(&claim.uses_printed), env };
+        let binder = Binder {
+            defs,
+            printed: Printed::Only(&claim.uses_printed),
+            env,
+        };
         if let Some(c) = &claim.condition {
-            let v = Binder { defs, printed: Printed::Only(&[]), env }.expr(c);
-            if !(v > 0.0) {
+            let v = Binder {
+                defs,
+                printed: Printed::Only(&[]),
+                env,
+            }
+            .expr(c);
+            if v.is_nan() || v <= 0.0 {
                 continue;
             }
         }
         // The truth at this point.
         let (truth_vals, scale_vals): (Vec<f64>, Vec<f64>) = if let Some(tc) = torque_claim {
-            let tb = Binder { defs, printed: Printed::Only(&tc.uses_printed), env };
-            let Ok(u) = tb.body(&tc.printed) else { continue };
-            let Some(a) = truth.closed_loop(r, claim.at, p, &u) else { continue };
+            let tb = Binder {
+                defs,
+                printed: Printed::Only(&tc.uses_printed),
+                env,
+            };
+            let Ok(u) = tb.body(&tc.printed) else {
+                continue;
+            };
+            let Some(a) = truth.closed_loop(r, claim.at, p, &u) else {
+                continue;
+            };
             (a.clone(), a)
         } else {
             (
@@ -170,13 +201,19 @@ pub fn judge(
         if truth_vals.iter().any(|v| !v.is_finite()) {
             continue;
         }
-        let Ok(printed) = binder.body(body) else { continue };
+        let Ok(printed) = binder.body(body) else {
+            continue;
+        };
         points += 1;
         for v in scale_vals.iter().filter(|v| v.is_finite()) {
             scale = scale.max(v.abs());
         }
         for (k, (pv, tv)) in printed.iter().zip(&truth_vals).enumerate() {
-            let d = if pv.is_finite() { (pv - tv).abs() } else { f64::INFINITY };
+            let d = if pv.is_finite() {
+                (pv - tv).abs()
+            } else {
+                f64::INFINITY
+            };
             if worst.is_none() || d > max_diff {
                 max_diff = max_diff.max(d);
                 let th = |i: usize| input(env, &format!("th{i}"));
@@ -184,7 +221,11 @@ pub fn judge(
                 worst = Some(WorstPoint {
                     point: p,
                     sample: table.sample.clone(),
-                    entry: claim.target.entries.get(k).map_or_else(|| format!("#{k}"), |&q| reg.name(q).to_string()),
+                    entry: claim
+                        .target
+                        .entries
+                        .get(k)
+                        .map_or_else(|| format!("#{k}"), |&q| reg.name(q).to_string()),
                     printed: *pv,
                     truth: *tv,
                     theta: [th(1), th(2), th(3), th(4), th(5)],
@@ -194,8 +235,17 @@ pub fn judge(
             }
         }
     }
-    let residual = if points == 0 { f64::MAX } else { (max_diff / scale.max(TINY)).min(f64::MAX) };
-    Judgement { residual, status: Status::from_residual(residual, points), points, worst }
+    let residual = if points == 0 {
+        f64::MAX
+    } else {
+        (max_diff / scale.max(TINY)).min(f64::MAX)
+    };
+    Judgement {
+        residual,
+        status: Status::from_residual(residual, points),
+        points,
+        worst,
+    }
 }
 
 /// Keeps only minimal readings: a reading is dropped if another holding reading changes a
@@ -210,4 +260,40 @@ pub fn minimal(holding: &[&ReadingInfo]) -> Vec<String> {
         })
         .map(|r| r.label.clone())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    const KEYS: [&str; 3] = ["a=1", "b=1", "c=1"];
+
+    fn reading(mask: u8) -> ReadingInfo {
+        let keys: Vec<&str> = (0..3)
+            .filter(|i| mask & (1 << i) != 0)
+            .map(|i| KEYS[i])
+            .collect();
+        ReadingInfo::from_label(&keys.join(","))
+    }
+
+    proptest! {
+        /// `minimal` returns an antichain that covers every holding reading from below.
+        #[test]
+        fn minimal_is_an_antichain_covering_all_holding_readings(set in 0u8..=255) {
+            let holding: Vec<ReadingInfo> = (1u8..8).filter(|m| set & (1 << m) != 0).map(reading).collect();
+            let refs: Vec<&ReadingInfo> = holding.iter().collect();
+            let out = minimal(&refs);
+            let subset = |a: &ReadingInfo, b: &ReadingInfo| a.keys.iter().all(|k| b.keys.contains(k));
+            let outs: Vec<ReadingInfo> = out.iter().map(|l| ReadingInfo::from_label(l)).collect();
+            for a in &outs {
+                for b in &outs {
+                    prop_assert!(a == b || !subset(a, b), "{:?} ⊂ {:?}", a, b);
+                }
+            }
+            for h in &holding {
+                prop_assert!(outs.iter().any(|o| subset(o, h)));
+            }
+        }
+    }
 }

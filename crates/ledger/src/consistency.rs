@@ -34,9 +34,22 @@ pub const POINTS: usize = 64;
 const SEED: u64 = 0x5EED_C0DE;
 
 fn result(id: String, what: String, diff: f64, scale: f64, ok_points: usize) -> ConsistencyResult {
-    let residual = if ok_points == 0 { f64::MAX } else { (diff / scale.max(TINY)).min(f64::MAX) };
-    let status = if ok_points > 0 && residual <= TOLERANCE { Status::Holds } else { Status::Fails };
-    ConsistencyResult { id, what, status, residual }
+    let residual = if ok_points == 0 {
+        f64::MAX
+    } else {
+        (diff / scale.max(TINY)).min(f64::MAX)
+    };
+    let status = if ok_points > 0 && residual <= TOLERANCE {
+        Status::Holds
+    } else {
+        Status::Fails
+    };
+    ConsistencyResult {
+        id,
+        what,
+        status,
+        residual,
+    }
 }
 
 /// A random environment: robot and gait parameters, state, time, and free values for the
@@ -87,7 +100,12 @@ pub fn random_env(rng: &mut Rng) -> Vec<f64> {
 fn claim_for<'a>(claims: &'a [Claim], target: &str) -> Option<&'a Expr> {
     let q = Registry::get().quantity(target)?;
     claims.iter().find_map(|c| match &c.printed {
-        Body::Entries(es) => c.target.entries.iter().position(|&x| x == q).map(|k| &es[k]),
+        Body::Entries(es) => c
+            .target
+            .entries
+            .iter()
+            .position(|&x| x == q)
+            .map(|k| &es[k]),
         Body::Matrix(_) => None,
     })
 }
@@ -97,12 +115,12 @@ fn envs() -> Vec<Vec<f64>> {
     (0..POINTS).map(|_| random_env(&mut rng)).collect()
 }
 
+/// A comparison: id, description, and a function giving both sides at a point.
+type Pair<'a> = (String, String, Box<dyn Fn(&[f64]) -> (f64, f64) + 'a>);
+
 /// Compares pairs (a, b) of expressions at every point; one result per pair with a common
 /// scale (the largest magnitude of any compared value at any point).
-fn compare_pairs(
-    envs: &[Vec<f64>],
-    pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64) + '_>)>,
-) -> Vec<ConsistencyResult> {
+fn compare_pairs(envs: &[Vec<f64>], pairs: Vec<Pair<'_>>) -> Vec<ConsistencyResult> {
     let mut scale = 0.0f64;
     let mut diffs = vec![0.0f64; pairs.len()];
     for env in envs {
@@ -114,7 +132,11 @@ fn compare_pairs(
             if b.is_finite() {
                 scale = scale.max(b.abs());
             }
-            let d = if a.is_finite() && b.is_finite() { (a - b).abs() } else { f64::INFINITY };
+            let d = if a.is_finite() && b.is_finite() {
+                (a - b).abs()
+            } else {
+                f64::INFINITY
+            };
             diffs[k] = diffs[k].max(d);
         }
     }
@@ -145,15 +167,17 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
     let qn = |n: &str| reg.quantity(n);
 
     // h_ij against ∂M_ij/∂θ_j, and the structure that makes this the right comparison.
-    let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+    let mut pairs: Vec<Pair> = Vec::new();
     let mut structure_diff = 0.0f64;
     let mut structure_scale = 0.0f64;
     let mut violations: Vec<String> = Vec::new();
     let mut structure_seen = false;
     for i in 1..=5 {
         for j in 1..=5 {
-            let (Some(m), Some(h)) = (claim_for(claims, &format!("M{i}{j}")), claim_for(claims, &format!("h{i}{j}")))
-            else {
+            let (Some(m), Some(h)) = (
+                claim_for(claims, &format!("M{i}{j}")),
+                claim_for(claims, &format!("h{i}{j}")),
+            ) else {
                 continue;
             };
             structure_seen = true;
@@ -188,15 +212,25 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
         if !violations.is_empty() {
             what.push_str(&format!("; violated: {}", violations.join(", ")));
         }
-        out.push(result("M_structure".into(), what, structure_diff, structure_scale, envs.len()));
+        out.push(result(
+            "M_structure".into(),
+            what,
+            structure_diff,
+            structure_scale,
+            envs.len(),
+        ));
     }
 
     // J against ∂h/∂θ.
-    let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+    let mut pairs: Vec<Pair> = Vec::new();
     for (r, row) in [(1, "foot_x"), (2, "foot_y")] {
-        let Some(h) = claim_for(claims, row) else { continue };
+        let Some(h) = claim_for(claims, row) else {
+            continue;
+        };
         for c in 1..=5 {
-            let Some(j) = claim_for(claims, &format!("J{r}{c}")) else { continue };
+            let Some(j) = claim_for(claims, &format!("J{r}{c}")) else {
+                continue;
+            };
             let dh = partial_or_zero(h, qn(&format!("th{c}")));
             let j = j.clone();
             pairs.push((
@@ -209,12 +243,16 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
     out.extend(compare_pairs(&envs, pairs));
 
     // G integrability and G against ∂V/∂θ.
-    let gs: Vec<Option<&Expr>> = (1..=5).map(|i| claim_for(claims, &format!("G{i}"))).collect();
+    let gs: Vec<Option<&Expr>> = (1..=5)
+        .map(|i| claim_for(claims, &format!("G{i}")))
+        .collect();
     if gs.iter().all(Option::is_some) {
-        let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+        let mut pairs: Vec<Pair> = Vec::new();
         for i in 1..=5 {
             for j in (i + 1)..=5 {
-                let (Some(gi), Some(gj)) = (gs[i - 1], gs[j - 1]) else { continue };
+                let (Some(gi), Some(gj)) = (gs[i - 1], gs[j - 1]) else {
+                    continue;
+                };
                 let a = partial_or_zero(gi, qn(&format!("th{j}")));
                 let b = partial_or_zero(gj, qn(&format!("th{i}")));
                 pairs.push((
@@ -229,19 +267,27 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
         out.push(ConsistencyResult {
             id: "G_integrable".into(),
             what: "∂G_i/∂θ_j = ∂G_j/∂θ_i for all i < j (printed G is a gradient)".into(),
-            status: if res.iter().all(|r| r.status == Status::Holds) { Status::Holds } else { Status::Fails },
+            status: if res.iter().all(|r| r.status == Status::Holds) {
+                Status::Holds
+            } else {
+                Status::Fails
+            },
             residual: worst,
         });
     }
     if let Some(v) = ledger.auxiliary().iter().find(|a| a.id == "V_geom") {
-        let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+        let mut pairs: Vec<Pair> = Vec::new();
         for (i, g) in gs.iter().enumerate() {
             let Some(g) = g else { continue };
             let dv = partial_or_zero(&v.expr, qn(&format!("th{}", i + 1)));
             let g = (*g).clone();
             pairs.push((
                 format!("G{}~dV/dth{}", i + 1, i + 1),
-                format!("printed G{} vs ∂V/∂θ{} of the potential implied by the printed h(θ) geometry", i + 1, i + 1),
+                format!(
+                    "printed G{} vs ∂V/∂θ{} of the potential implied by the printed h(θ) geometry",
+                    i + 1,
+                    i + 1
+                ),
                 Box::new(move |e: &[f64]| (g.eval(e), ev(&dv, e))),
             ));
         }
@@ -249,11 +295,13 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
     }
 
     // Symmetry of M.
-    let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+    let mut pairs: Vec<Pair> = Vec::new();
     for i in 1..=5 {
         for j in (i + 1)..=5 {
-            let (Some(a), Some(b)) = (claim_for(claims, &format!("M{i}{j}")), claim_for(claims, &format!("M{j}{i}")))
-            else {
+            let (Some(a), Some(b)) = (
+                claim_for(claims, &format!("M{i}{j}")),
+                claim_for(claims, &format!("M{j}{i}")),
+            ) else {
                 continue;
             };
             let (a, b) = (a.clone(), b.clone());
@@ -275,21 +323,34 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
 /// (10)–(13) against d²/dt² of (6)–(9).
 fn second_derivatives(claims: &[Claim], envs: &[Vec<f64>]) -> Vec<ConsistencyResult> {
     let reg = Registry::get();
-    let (Some(x), Some(dx), Some(ddx), Some(t)) =
-        (reg.quantity("th1d"), reg.quantity("dth1d"), reg.quantity("ddth1d"), reg.quantity("t"))
-    else {
+    let (Some(x), Some(dx), Some(ddx), Some(t)) = (
+        reg.quantity("th1d"),
+        reg.quantity("dth1d"),
+        reg.quantity("ddth1d"),
+        reg.quantity("t"),
+    ) else {
         return Vec::new();
     };
     let id_of = |target: &str| {
-        reg.quantity(target).and_then(|q| claims.iter().find(|c| c.target.entries == [q]).map(|c| c.id.clone()))
+        reg.quantity(target).and_then(|q| {
+            claims
+                .iter()
+                .find(|c| c.target.entries == [q])
+                .map(|c| c.id.clone())
+        })
     };
-    let mut pairs: Vec<(String, String, Box<dyn Fn(&[f64]) -> (f64, f64)>)> = Vec::new();
+    let mut pairs: Vec<Pair> = Vec::new();
     for k in 2..=5 {
-        let (Some(pos), Some(acc)) = (claim_for(claims, &format!("th{k}d")), claim_for(claims, &format!("ddth{k}d")))
+        let (Some(pos), Some(acc)) = (
+            claim_for(claims, &format!("th{k}d")),
+            claim_for(claims, &format!("ddth{k}d")),
+        ) else {
+            continue;
+        };
+        let (Some(pid), Some(aid)) = (id_of(&format!("th{k}d")), id_of(&format!("ddth{k}d")))
         else {
             continue;
         };
-        let (Some(pid), Some(aid)) = (id_of(&format!("th{k}d")), id_of(&format!("ddth{k}d"))) else { continue };
         let e_t = pos.partial(t).ok().flatten();
         let e_x = pos.partial(x).ok().flatten();
         let e_tt = e_t.as_ref().and_then(|e| e.partial(t).ok().flatten());
@@ -313,12 +374,22 @@ fn closed_form(ledger: &Ledger, envs: &[Vec<f64>], corrected: bool) -> Vec<Consi
     let reg = Registry::get();
     let claims = ledger.claims();
     let find = |id: &str| claims.iter().find(|c| c.id == id);
-    let Some(eq15) = find("eq15") else { return Vec::new() };
-    let Body::Entries(es) = &eq15.printed else { return Vec::new() };
-    let Some(theta) = es.first() else { return Vec::new() };
-    let (Some(t), Some(t0), Some(tf), Some(th10), Some(th1f)) =
-        (reg.quantity("t"), reg.quantity("t0"), reg.quantity("tf"), reg.quantity("th10"), reg.quantity("th1f"))
-    else {
+    let Some(eq15) = find("eq15") else {
+        return Vec::new();
+    };
+    let Body::Entries(es) = &eq15.printed else {
+        return Vec::new();
+    };
+    let Some(theta) = es.first() else {
+        return Vec::new();
+    };
+    let (Some(t), Some(t0), Some(tf), Some(th10), Some(th1f)) = (
+        reg.quantity("t"),
+        reg.quantity("t0"),
+        reg.quantity("tf"),
+        reg.quantity("th10"),
+        reg.quantity("th1f"),
+    ) else {
         return Vec::new();
     };
     // Which constants, and with which definitions.
@@ -347,7 +418,12 @@ fn closed_form(ledger: &Ledger, envs: &[Vec<f64>], corrected: bool) -> Vec<Consi
     if printed.iter().any(|&q| !defs.has(q)) {
         return Vec::new();
     }
-    let Some(d2) = theta.partial(t).ok().flatten().and_then(|e| e.partial(t).ok().flatten()) else {
+    let Some(d2) = theta
+        .partial(t)
+        .ok()
+        .flatten()
+        .and_then(|e| e.partial(t).ok().flatten())
+    else {
         return Vec::new();
     };
     let suffix = if corrected { " (corrected)" } else { "" };
@@ -361,18 +437,31 @@ fn closed_form(ledger: &Ledger, envs: &[Vec<f64>], corrected: bool) -> Vec<Consi
     for env in envs {
         let mut e = env.clone();
         e[t0] = 0.0;
-        let b = Binder { defs: &defs, printed: Printed::Only(&printed), env: &e };
+        let b = Binder {
+            defs: &defs,
+            printed: Printed::Only(&printed),
+            env: &e,
+        };
         let (m1, h1, k) = (e[q("M1")], e[q("H1")], e[q("K")]);
         let th = b.expr(theta);
         let dd = b.expr(&d2);
         let (ht, st) = (b.value(q("h_t")), b.value(q("s_t")));
         let terms = [m1 * dd, h1 * th, k, ht, st];
         let res = terms.iter().sum::<f64>();
-        upd(&mut ode, res, terms.iter().map(|v| v.abs()).fold(0.0, f64::max));
+        upd(
+            &mut ode,
+            res,
+            terms.iter().map(|v| v.abs()).fold(0.0, f64::max),
+        );
         for (tt, target, acc) in [(e[t0], e[th10], &mut bc0), (e[tf], e[th1f], &mut bcf)] {
             let mut e2 = e.clone();
             e2[t] = tt;
-            let v = Binder { defs: &defs, printed: Printed::Only(&printed), env: &e2 }.expr(theta);
+            let v = Binder {
+                defs: &defs,
+                printed: Printed::Only(&printed),
+                env: &e2,
+            }
+            .expr(theta);
             upd(acc, v - target, v.abs().max(target.abs()));
         }
         for (rn, acc) in [("r1", &mut r1c), ("r2", &mut r2c)] {
@@ -391,7 +480,11 @@ fn closed_form(ledger: &Ledger, envs: &[Vec<f64>], corrected: bool) -> Vec<Consi
 }
 
 fn upd(acc: &mut (f64, f64), diff: f64, scale: f64) {
-    acc.0 = acc.0.max(if diff.is_finite() { diff.abs() } else { f64::INFINITY });
+    acc.0 = acc.0.max(if diff.is_finite() {
+        diff.abs()
+    } else {
+        f64::INFINITY
+    });
     if scale.is_finite() {
         acc.1 = acc.1.max(scale);
     }

@@ -36,7 +36,10 @@ impl Body {
     /// Every quantity the body reads.
     pub fn symbols(&self) -> Vec<usize> {
         match self {
-            Body::Entries(es) => es.iter().flat_map(|e| e.symbols().iter().copied()).collect(),
+            Body::Entries(es) => es
+                .iter()
+                .flat_map(|e| e.symbols().iter().copied())
+                .collect(),
             Body::Matrix(m) => m.symbols(),
         }
     }
@@ -179,7 +182,11 @@ struct RawAux {
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
-    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 /// Resolves a target name: a quantity or a family.
@@ -196,7 +203,12 @@ fn resolve_target(name: &str) -> Option<Target> {
     }
     let fam = reg.family(name)?;
     let all: Vec<usize> = (fam.offset..fam.offset + fam.len()).collect();
-    Some(Target { name: name.to_string(), entries: all.clone(), shape: (fam.rows, fam.cols), scale: all })
+    Some(Target {
+        name: name.to_string(),
+        entries: all.clone(),
+        shape: (fam.rows, fam.cols),
+        scale: all,
+    })
 }
 
 fn body_from(
@@ -273,12 +285,25 @@ fn body_from(
 }
 
 fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, ClaimError> {
-    let id_guess = table.get("id").and_then(|v| v.as_str()).unwrap_or("<missing id>").to_string();
-    let fail = |message: String| ClaimError { file: file.display().to_string(), line, id: id_guess.clone(), message };
-    let raw: RawClaim = toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| fail(e.message().to_string()))?;
-    let target = resolve_target(&raw.target).ok_or_else(|| fail(format!("unknown target `{}`", raw.target)))?;
+    let id_guess = table
+        .get("id")
+        .and_then(|v| v.as_str())
+        .unwrap_or("<missing id>")
+        .to_string();
+    let fail = |message: String| ClaimError {
+        file: file.display().to_string(),
+        line,
+        id: id_guess.clone(),
+        message,
+    };
+    let raw: RawClaim = toml::Value::Table(table)
+        .try_into()
+        .map_err(|e: toml::de::Error| fail(e.message().to_string()))?;
+    let target = resolve_target(&raw.target)
+        .ok_or_else(|| fail(format!("unknown target `{}`", raw.target)))?;
     let (printed, printed_text) =
-        body_from(&raw.printed, raw.form.as_deref(), &target, &raw.aliases).map_err(|m| fail(format!("printed: {m}")))?;
+        body_from(&raw.printed, raw.form.as_deref(), &target, &raw.aliases)
+            .map_err(|m| fail(format!("printed: {m}")))?;
     let (corrected, corrected_text) = match &raw.corrected {
         None => (None, None),
         Some(v) => {
@@ -289,7 +314,9 @@ fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, Cla
     };
     let condition = match &raw.condition {
         None => None,
-        Some(c) => Some(Expr::parse(c, &raw.aliases).map_err(|e| fail(format!("condition `{c}` {e}")))?),
+        Some(c) => {
+            Some(Expr::parse(c, &raw.aliases).map_err(|e| fail(format!("condition `{c}` {e}")))?)
+        }
     };
     let reg = Registry::get();
     let mut uses_printed = Vec::new();
@@ -304,7 +331,9 @@ fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, Cla
         }
     }
     if target.name == "ddth_cl17" && raw.torque_from.is_none() {
-        return Err(fail("target `ddth_cl17` needs `torque_from` (the claim of the control law)".into()));
+        return Err(fail(
+            "target `ddth_cl17` needs `torque_from` (the claim of the control law)".into(),
+        ));
     }
     Ok(Claim {
         id: raw.id,
@@ -337,8 +366,10 @@ pub struct Loaded {
 
 /// Parses one claims file's text (`file` is used in messages only).
 pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
-    let raw: RawFile = toml::from_str(text)
-        .map_err(|e| LedgerError::Toml { file: file.display().to_string(), message: e.to_string() })?;
+    let raw: RawFile = toml::from_str(text).map_err(|e| LedgerError::Toml {
+        file: file.display().to_string(),
+        message: e.to_string(),
+    })?;
     let mut out = Loaded::default();
     for sp in raw.claim {
         let line = line_of(text, sp.span().start);
@@ -361,14 +392,29 @@ pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
     for sp in raw.auxiliary {
         let line = line_of(text, sp.span().start);
         let table = sp.into_inner();
-        let id = table.get("id").and_then(|v| v.as_str()).unwrap_or("<missing id>").to_string();
-        let fail = |message: String| ClaimError { file: file.display().to_string(), line, id: id.clone(), message };
+        let id = table
+            .get("id")
+            .and_then(|v| v.as_str())
+            .unwrap_or("<missing id>")
+            .to_string();
+        let fail = |message: String| ClaimError {
+            file: file.display().to_string(),
+            line,
+            id: id.clone(),
+            message,
+        };
         let parsed: Result<RawAux, _> = toml::Value::Table(table).try_into();
         match parsed {
             Err(e) => out.errors.push(fail(e.message().to_string())),
             Ok(a) => match Expr::parse(&a.expr, &HashMap::new()) {
-                Ok(expr) => out.auxiliary.push(Auxiliary { id: a.id, expr, note: a.note }),
-                Err(e) => out.errors.push(fail(format!("expression `{}` {e}", a.expr))),
+                Ok(expr) => out.auxiliary.push(Auxiliary {
+                    id: a.id,
+                    expr,
+                    note: a.note,
+                }),
+                Err(e) => out
+                    .errors
+                    .push(fail(format!("expression `{}` {e}", a.expr))),
             },
         }
     }
@@ -377,7 +423,10 @@ pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
 
 /// Reads every `*.toml` file of `dir` (sorted by name).
 pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
-    let io = |source| LedgerError::Io { path: dir.display().to_string(), source };
+    let io = |source| LedgerError::Io {
+        path: dir.display().to_string(),
+        source,
+    };
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(io)?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -385,12 +434,16 @@ pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
         .collect();
     files.sort();
     if files.is_empty() {
-        return Err(LedgerError::NoFiles { dir: dir.display().to_string() });
+        return Err(LedgerError::NoFiles {
+            dir: dir.display().to_string(),
+        });
     }
     let mut all = Loaded::default();
     for f in files {
-        let text = std::fs::read_to_string(&f)
-            .map_err(|source| LedgerError::Io { path: f.display().to_string(), source })?;
+        let text = std::fs::read_to_string(&f).map_err(|source| LedgerError::Io {
+            path: f.display().to_string(),
+            source,
+        })?;
         let l = parse_str(&text, &f)?;
         for c in l.claims {
             if all.claims.iter().any(|o| o.id == c.id) {

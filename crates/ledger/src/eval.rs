@@ -38,11 +38,17 @@ impl Definitions {
             }
         }
         for i in 1..=5 {
-            let Some(gq) = reg.quantity(&format!("G{i}")) else { continue };
-            let Some(g) = defs.get(&gq).cloned() else { continue };
+            let Some(gq) = reg.quantity(&format!("G{i}")) else {
+                continue;
+            };
+            let Some(g) = defs.get(&gq).cloned() else {
+                continue;
+            };
             for j in 1..=5 {
-                let (Some(dq), Some(th)) = (reg.quantity(&format!("dG{i}_dth{j}")), reg.quantity(&format!("th{j}")))
-                else {
+                let (Some(dq), Some(th)) = (
+                    reg.quantity(&format!("dG{i}_dth{j}")),
+                    reg.quantity(&format!("th{j}")),
+                ) else {
                     continue;
                 };
                 let d = match g.partial(th) {

@@ -51,7 +51,11 @@ impl Expr {
                 .ok_or_else(|| ExprError::UnknownSymbol(name.clone()))?;
             vars.push(q);
         }
-        Ok(Expr { text: text.to_string(), flat, vars })
+        Ok(Expr {
+            text: text.to_string(),
+            flat,
+            vars,
+        })
     }
 
     /// Partial derivative with respect to quantity `q` (zero if `q` does not occur).
@@ -59,7 +63,11 @@ impl Expr {
         match self.vars.iter().position(|&v| v == q) {
             None => Ok(None),
             Some(i) => {
-                let flat = self.flat.clone().partial(i).map_err(|e| ExprError::Parse(e.to_string()))?;
+                let flat = self
+                    .flat
+                    .clone()
+                    .partial(i)
+                    .map_err(|e| ExprError::Parse(e.to_string()))?;
                 Ok(Some(Expr {
                     text: format!("d({})/d{}", self.text, Registry::get().name(q)),
                     flat,
@@ -166,7 +174,10 @@ fn tokenize(s: &str) -> Result<Vec<Tok>, ExprError> {
                 i += 1;
             }
             let t: String = cs[st..i].iter().collect();
-            out.push(Tok::Num(t.parse().map_err(|_| ExprError::Parse(format!("bad number `{t}`")))?));
+            out.push(Tok::Num(
+                t.parse()
+                    .map_err(|_| ExprError::Parse(format!("bad number `{t}`")))?,
+            ));
         } else if "+-*()[],;".contains(c) {
             out.push(Tok::Sym(c));
             i += 1;
@@ -196,7 +207,14 @@ impl Parser<'_> {
         }
     }
     fn expect(&mut self, c: char) -> Result<(), ExprError> {
-        if self.eat(c) { Ok(()) } else { Err(ExprError::Parse(format!("expected `{c}` at token {}", self.pos))) }
+        if self.eat(c) {
+            Ok(())
+        } else {
+            Err(ExprError::Parse(format!(
+                "expected `{c}` at token {}",
+                self.pos
+            )))
+        }
     }
     fn expr(&mut self) -> Result<MatNode, ExprError> {
         let mut lhs = self.term()?;
@@ -218,7 +236,11 @@ impl Parser<'_> {
         Ok(lhs)
     }
     fn unary(&mut self) -> Result<MatNode, ExprError> {
-        if self.eat('-') { Ok(MatNode::Neg(Box::new(self.unary()?))) } else { self.primary() }
+        if self.eat('-') {
+            Ok(MatNode::Neg(Box::new(self.unary()?)))
+        } else {
+            self.primary()
+        }
     }
     fn primary(&mut self) -> Result<MatNode, ExprError> {
         match self.toks.get(self.pos).cloned() {
@@ -267,10 +289,20 @@ impl Parser<'_> {
                     _ => {}
                 }
                 if let Some(f) = reg.family(&n) {
-                    return Ok(MatNode::Family { name: n, rows: f.rows, cols: f.cols, offset: f.offset });
+                    return Ok(MatNode::Family {
+                        name: n,
+                        rows: f.rows,
+                        cols: f.cols,
+                        offset: f.offset,
+                    });
                 }
                 if let Some(q) = reg.quantity(&n) {
-                    return Ok(MatNode::Family { name: n, rows: 1, cols: 1, offset: q });
+                    return Ok(MatNode::Family {
+                        name: n,
+                        rows: 1,
+                        cols: 1,
+                        offset: q,
+                    });
                 }
                 Err(ExprError::UnknownSymbol(n))
             }
@@ -282,19 +314,31 @@ impl Parser<'_> {
 impl MatExpr {
     /// Parses a matrix expression.
     pub fn parse(text: &str, aliases: &HashMap<String, String>) -> Result<MatExpr, ExprError> {
-        let mut p = Parser { toks: tokenize(text)?, pos: 0, aliases };
+        let mut p = Parser {
+            toks: tokenize(text)?,
+            pos: 0,
+            aliases,
+        };
         let root = p.expr()?;
         if p.pos != p.toks.len() {
-            return Err(ExprError::Parse(format!("trailing input at token {}", p.pos)));
+            return Err(ExprError::Parse(format!(
+                "trailing input at token {}",
+                p.pos
+            )));
         }
-        Ok(MatExpr { text: text.to_string(), root })
+        Ok(MatExpr {
+            text: text.to_string(),
+            root,
+        })
     }
 
     /// Quantities the expression reads (for binding checks).
     pub fn symbols(&self) -> Vec<usize> {
         fn walk(n: &MatNode, out: &mut Vec<usize>) {
             match n {
-                MatNode::Family { rows, cols, offset, .. } => out.extend(*offset..offset + rows * cols),
+                MatNode::Family {
+                    rows, cols, offset, ..
+                } => out.extend(*offset..offset + rows * cols),
                 MatNode::Diag(o) => out.extend(*o..o + 5),
                 MatNode::Neg(a) | MatNode::Inv(a) => walk(a, out),
                 MatNode::Add(a, b) | MatNode::Sub(a, b) | MatNode::Mul(a, b) => {
@@ -311,7 +355,10 @@ impl MatExpr {
     }
 
     /// Evaluates with quantity values from `value`.
-    pub fn eval_with(&self, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix<f64>, ExprError> {
+    pub fn eval_with(
+        &self,
+        value: &mut dyn FnMut(usize) -> f64,
+    ) -> Result<DMatrix<f64>, ExprError> {
         eval_node(&self.root, value)
     }
 }
@@ -322,9 +369,9 @@ fn is_scalar(m: &DMatrix<f64>) -> bool {
 
 fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix<f64>, ExprError> {
     Ok(match n {
-        MatNode::Family { rows, cols, offset, .. } => {
-            DMatrix::from_fn(*rows, *cols, |r, c| value(offset + r * cols + c))
-        }
+        MatNode::Family {
+            rows, cols, offset, ..
+        } => DMatrix::from_fn(*rows, *cols, |r, c| value(offset + r * cols + c)),
         MatNode::Number(v) => DMatrix::from_element(1, 1, *v),
         MatNode::Identity => DMatrix::identity(5, 5),
         MatNode::Zero => DMatrix::zeros(5, 5),
@@ -340,9 +387,17 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             let x = eval_node(a, value)?;
             let y = eval_node(b, value)?;
             if x.shape() != y.shape() {
-                return Err(ExprError::Shape(format!("{:?} ± {:?}", x.shape(), y.shape())));
+                return Err(ExprError::Shape(format!(
+                    "{:?} ± {:?}",
+                    x.shape(),
+                    y.shape()
+                )));
             }
-            if matches!(n, MatNode::Add(..)) { x + y } else { x - y }
+            if matches!(n, MatNode::Add(..)) {
+                x + y
+            } else {
+                x - y
+            }
         }
         MatNode::Mul(a, b) => {
             let x = eval_node(a, value)?;
@@ -354,7 +409,11 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             } else if x.ncols() == y.nrows() {
                 x * y
             } else {
-                return Err(ExprError::Shape(format!("{:?} * {:?}", x.shape(), y.shape())));
+                return Err(ExprError::Shape(format!(
+                    "{:?} * {:?}",
+                    x.shape(),
+                    y.shape()
+                )));
             }
         }
         MatNode::Inv(a) => {
@@ -362,7 +421,8 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             if x.nrows() != x.ncols() {
                 return Err(ExprError::Shape(format!("inv of {:?}", x.shape())));
             }
-            x.try_inverse().unwrap_or_else(|| DMatrix::from_element(5, 5, f64::NAN))
+            x.try_inverse()
+                .unwrap_or_else(|| DMatrix::from_element(5, 5, f64::NAN))
         }
         MatNode::Block(rows) => {
             let mut blocks = Vec::new();
@@ -376,7 +436,9 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             let heights: Vec<usize> = blocks.iter().map(|r| r[0].nrows()).collect();
             let width: usize = blocks[0].iter().map(|b| b.ncols()).sum();
             for (r, h) in blocks.iter().zip(&heights) {
-                if r.iter().any(|b| b.nrows() != *h) || r.iter().map(|b| b.ncols()).sum::<usize>() != width {
+                if r.iter().any(|b| b.nrows() != *h)
+                    || r.iter().map(|b| b.ncols()).sum::<usize>() != width
+                {
                     return Err(ExprError::Shape("blocks do not line up".into()));
                 }
             }
@@ -393,4 +455,55 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             m
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn none() -> HashMap<String, String> {
+        HashMap::new()
+    }
+
+    #[test]
+    fn scalar_expressions_resolve_symbols_and_aliases() {
+        let reg = Registry::get();
+        let e = Expr::parse("m1*k1^2 + I1", &none()).expect("parses");
+        let mut v = vec![0.0; reg.len()];
+        for (n, x) in [("m1", 2.0), ("k1", 3.0), ("I1", 0.5)] {
+            v[reg.quantity(n).expect("known")] = x;
+        }
+        // 2·9 + 0.5, exact in binary floating point.
+        assert!((e.eval(&v) - 18.5).abs() < 1e-15);
+        assert_eq!(
+            Expr::parse("m7", &none()).err(),
+            Some(ExprError::UnknownSymbol("m7".into()))
+        );
+        let al: HashMap<String, String> = [("J".to_string(), "M11".to_string())].into();
+        assert!(Expr::parse("J + 1", &al).is_ok());
+    }
+
+    #[test]
+    fn matrix_blocks_products_and_inverses() {
+        let e = MatExpr::parse("[Z, I; -inv(2*I)*I, Z]", &none()).expect("parses");
+        let m = e.eval_with(&mut |_| 0.0).expect("evaluates");
+        assert_eq!(m.shape(), (10, 10));
+        for i in 0..5 {
+            // inv(2 I) = I/2 exactly.
+            assert!((m[(i, 5 + i)] - 1.0).abs() < 1e-15);
+            assert!((m[(5 + i, i)] + 0.5).abs() < 1e-15);
+        }
+        assert!(matches!(
+            MatExpr::parse("M*foot", &none()).map(|e| e.eval_with(&mut |_| 1.0)),
+            Ok(Err(ExprError::Shape(_)))
+        ));
+        assert!(matches!(
+            MatExpr::parse("M + ", &none()),
+            Err(ExprError::Parse(_))
+        ));
+        assert!(matches!(
+            MatExpr::parse("Q*M", &none()),
+            Err(ExprError::UnknownSymbol(_))
+        ));
+    }
 }

@@ -24,9 +24,11 @@ pub mod truth;
 
 use std::path::Path;
 
-pub use check::{ReadingInfo, Status, TruthSource, TruthTable, WorstPoint, TOLERANCE};
+pub use check::{ReadingInfo, Status, TOLERANCE, TruthSource, TruthTable, WorstPoint};
 pub use data::{At, Claim, ClaimError, LedgerError};
-pub use report::{ClaimResult, ConsistencyResult, Erratum, LedgerReport, PlausibilityResult, ReadingResidual};
+pub use report::{
+    ClaimResult, ConsistencyResult, Erratum, LedgerReport, PlausibilityResult, ReadingResidual,
+};
 pub use truth::{ModelTruth, SamplingOptions};
 
 use check::judge;
@@ -56,7 +58,12 @@ impl Ledger {
 
     fn from_loaded(l: data::Loaded) -> Ledger {
         let defs = Definitions::build(&l.claims);
-        Ledger { claims: l.claims, auxiliary: l.auxiliary, errors: l.errors, defs }
+        Ledger {
+            claims: l.claims,
+            auxiliary: l.auxiliary,
+            errors: l.errors,
+            defs,
+        }
     }
 
     /// The claims that loaded.
@@ -100,7 +107,11 @@ impl Ledger {
         let mut claims = Vec::with_capacity(self.claims.len());
         for c in &self.claims {
             let base = judge(c, &c.printed, &self.claims, &self.defs, truth, 0);
-            let mut tried = vec![ReadingResidual { reading: String::new(), residual: base.residual, status: base.status }];
+            let mut tried = vec![ReadingResidual {
+                reading: String::new(),
+                residual: base.residual,
+                status: base.status,
+            }];
             let mut holding = Vec::new();
             if base.status == Status::Fails {
                 for (r, info) in readings.iter().enumerate().skip(1) {
@@ -108,10 +119,17 @@ impl Ledger {
                     if j.status == Status::Holds {
                         holding.push(info);
                     }
-                    tried.push(ReadingResidual { reading: info.label.clone(), residual: j.residual, status: j.status });
+                    tried.push(ReadingResidual {
+                        reading: info.label.clone(),
+                        residual: j.residual,
+                        status: j.status,
+                    });
                 }
             }
-            let corrected = c.corrected.as_ref().map(|b| judge(c, b, &self.claims, &self.defs, truth, 0));
+            let corrected = c
+                .corrected
+                .as_ref()
+                .map(|b| judge(c, b, &self.claims, &self.defs, truth, 0));
             claims.push(ClaimResult {
                 id: c.id.clone(),
                 equation: c.equation.clone(),
@@ -145,7 +163,13 @@ impl Ledger {
     /// claim) in the truth table `env`. `None` if there is no such claim or it has no value.
     pub fn printed_chain_value(&self, id: &str, env: &[f64]) -> Option<Vec<f64>> {
         let c = self.claims.iter().find(|c| c.id == id)?;
-        Binder { defs: &self.defs, printed: Printed::All, env }.body(&c.printed).ok()
+        Binder {
+            defs: &self.defs,
+            printed: Printed::All,
+            env,
+        }
+        .body(&c.printed)
+        .ok()
     }
 
     /// θ1,d(t) of the paper's printed (15), computed as a reader would from the paper alone
@@ -159,11 +183,15 @@ impl Ledger {
         Some(move |t: f64| {
             let mut e = env.clone();
             e[tq] = t;
-            Binder { defs: &self.defs, printed: Printed::All, env: &e }
-                .body(&c.printed)
-                .ok()
-                .and_then(|v| v.first().copied())
-                .unwrap_or(f64::NAN)
+            Binder {
+                defs: &self.defs,
+                printed: Printed::All,
+                env: &e,
+            }
+            .body(&c.printed)
+            .ok()
+            .and_then(|v| v.first().copied())
+            .unwrap_or(f64::NAN)
         })
     }
 }

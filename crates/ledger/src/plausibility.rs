@@ -22,7 +22,12 @@ pub fn findings(case: &gait::Case) -> Vec<PlausibilityResult> {
         let ok = (0.0..=l).contains(&k);
         out.push(PlausibilityResult {
             id: format!("com_inside_link[{}]", i + 1),
-            what: format!("0 ≤ k{} ≤ l{} (centre of mass of link {} on the link)", i + 1, i + 1, i + 1),
+            what: format!(
+                "0 ≤ k{} ≤ l{} (centre of mass of link {} on the link)",
+                i + 1,
+                i + 1,
+                i + 1
+            ),
             status: if ok { Status::Holds } else { Status::Fails },
             value: k,
             limit: l,
@@ -32,7 +37,11 @@ pub fn findings(case: &gait::Case) -> Vec<PlausibilityResult> {
         let mut rng = Rng::new(7);
         let mut min_eig = f64::INFINITY;
         for k in 0..WORKSPACE_SAMPLES {
-            let th = if k == 0 { gait::theta_eq() } else { Vector5::from_fn(|_, _| rng.uniform(-PI, PI)) };
+            let th = if k == 0 {
+                gait::theta_eq()
+            } else {
+                Vector5::from_fn(|_, _| rng.uniform(-PI, PI))
+            };
             let m = robot.mass_matrix(&th);
             let e = m.symmetric_eigenvalues().min();
             min_eig = min_eig.min(e);

@@ -96,27 +96,90 @@ impl Registry {
         r.add("kp", 5, 1, vec_names("kp", "", 5), Input);
         r.add("kv", 5, 1, vec_names("kv", "", 5), Input);
         // Derived: the model (3), (1), (2).
-        r.add("M", 5, 5, mat_names(5, 5, |i, j| format!("M{i}{j}")), Derived);
-        r.add("hcoef", 5, 5, mat_names(5, 5, |i, j| format!("h{i}{j}")), Derived);
+        r.add(
+            "M",
+            5,
+            5,
+            mat_names(5, 5, |i, j| format!("M{i}{j}")),
+            Derived,
+        );
+        r.add(
+            "hcoef",
+            5,
+            5,
+            mat_names(5, 5, |i, j| format!("h{i}{j}")),
+            Derived,
+        );
         r.add("H", 5, 1, vec_names("H_", "", 5), Derived);
         r.add("G", 5, 1, vec_names("G", "", 5), Derived);
-        r.add("dG_dth", 5, 5, mat_names(5, 5, |i, j| format!("dG{i}_dth{j}")), Derived);
-        r.add("D", 5, 5, mat_names(5, 5, |i, j| format!("D{i}{j}")), Derived);
-        r.add("foot", 2, 1, vec!["foot_x".into(), "foot_y".into()], Derived);
-        r.add("J", 2, 5, mat_names(2, 5, |i, j| format!("J{i}{j}")), Derived);
+        r.add(
+            "dG_dth",
+            5,
+            5,
+            mat_names(5, 5, |i, j| format!("dG{i}_dth{j}")),
+            Derived,
+        );
+        r.add(
+            "D",
+            5,
+            5,
+            mat_names(5, 5, |i, j| format!("D{i}{j}")),
+            Derived,
+        );
+        r.add(
+            "foot",
+            2,
+            1,
+            vec!["foot_x".into(), "foot_y".into()],
+            Derived,
+        );
+        r.add(
+            "J",
+            2,
+            5,
+            mat_names(2, 5, |i, j| format!("J{i}{j}")),
+            Derived,
+        );
         // Derived: the gait (6)-(15).
         r.add("thd", 5, 1, vec_names("th", "d", 5), Derived);
         r.add("dthd", 5, 1, vec_names("dth", "d", 5), Derived);
         r.add("ddthd", 5, 1, vec_names("ddth", "d", 5), Derived);
         for s in [
-            "U1eq", "M1", "H1", "K", "M2", "F", "f_gravity", "f_inertia", "Omega", "h_t", "s_t",
-            "C1", "C2", "C3", "r1", "r2", "theta1",
+            "U1eq",
+            "M1",
+            "H1",
+            "K",
+            "M2",
+            "F",
+            "f_gravity",
+            "f_inertia",
+            "Omega",
+            "h_t",
+            "s_t",
+            "C1",
+            "C2",
+            "C3",
+            "r1",
+            "r2",
+            "theta1",
         ] {
             r.add(s, 1, 1, vec![s.to_string()], Derived);
         }
         r.add("theta_eq", 5, 1, vec_names("theta_eq", "", 5), Derived);
-        r.add("eq4_A", 10, 10, mat_names(10, 10, |i, j| format!("A_{i}_{j}")), Derived);
-        r.add("eq4_B", 10, 5, mat_names(10, 5, |i, j| format!("B_{i}_{j}")), Derived);
+        r.add(
+            "eq4_A",
+            10,
+            10,
+            mat_names(10, 10, |i, j| format!("A_{i}_{j}")),
+            Derived,
+        );
+        r.add(
+            "eq4_B",
+            10,
+            5,
+            mat_names(10, 5, |i, j| format!("B_{i}_{j}")),
+            Derived,
+        );
         r.add("U_lin", 5, 1, vec_names("U_lin", "", 5), Derived);
         r.add("U_full", 5, 1, vec_names("U_full", "", 5), Derived);
         r.add("u_ct", 5, 1, vec_names("u_ct", "", 5), Derived);
@@ -135,7 +198,12 @@ impl Registry {
             self.family_of.push(fid);
         }
         self.family_index.insert(family.to_string(), fid);
-        self.families.push(Family { name: family.to_string(), rows, cols, offset });
+        self.families.push(Family {
+            name: family.to_string(),
+            rows,
+            cols,
+            offset,
+        });
     }
 
     /// The one registry (built on first use).

@@ -124,7 +124,11 @@ pub struct LedgerReport {
 }
 
 fn fmt_res(r: f64) -> String {
-    if r >= f64::MAX { "n/a".into() } else { format!("{r:.1e}") }
+    if r >= f64::MAX {
+        "n/a".into()
+    } else {
+        format!("{r:.1e}")
+    }
 }
 
 impl LedgerReport {
@@ -174,7 +178,11 @@ impl LedgerReport {
     /// A readable terminal table of the claims, then consistency, plausibility and errors.
     pub fn table(&self) -> String {
         let mut s = String::new();
-        let _ = writeln!(s, "{:<10} {:>4}  {:<6} {:>9}  {:<12} holds_under", "claim", "eq", "status", "residual", "correction");
+        let _ = writeln!(
+            s,
+            "{:<10} {:>4}  {:<6} {:>9}  {:<12} holds_under",
+            "claim", "eq", "status", "residual", "correction"
+        );
         for c in &self.claims {
             let corr = match (c.corrected_status, c.corrected_residual) {
                 (Some(st), Some(r)) => format!("{} {}", st.as_str(), fmt_res(r)),
@@ -191,18 +199,52 @@ impl LedgerReport {
                 c.holds_under.join(" | ")
             );
         }
-        let n_fail = self.claims.iter().filter(|c| c.status == Status::Fails).count();
-        let _ = writeln!(s, "{} claims, {} hold, {} fail (tolerance {:.0e})", self.claims.len(), self.claims.len() - n_fail, n_fail, self.tolerance);
+        let n_fail = self
+            .claims
+            .iter()
+            .filter(|c| c.status == Status::Fails)
+            .count();
+        let _ = writeln!(
+            s,
+            "{} claims, {} hold, {} fail (tolerance {:.0e})",
+            self.claims.len(),
+            self.claims.len() - n_fail,
+            n_fail,
+            self.tolerance
+        );
         if !self.consistency.is_empty() {
-            let _ = writeln!(s, "\n{:<22} {:<6} {:>9}  what", "consistency", "status", "residual");
+            let _ = writeln!(
+                s,
+                "\n{:<22} {:<6} {:>9}  what",
+                "consistency", "status", "residual"
+            );
             for c in &self.consistency {
-                let _ = writeln!(s, "{:<22} {:<6} {:>9}  {}", c.id, c.status.as_str(), fmt_res(c.residual), c.what);
+                let _ = writeln!(
+                    s,
+                    "{:<22} {:<6} {:>9}  {}",
+                    c.id,
+                    c.status.as_str(),
+                    fmt_res(c.residual),
+                    c.what
+                );
             }
         }
         if !self.plausibility.is_empty() {
-            let _ = writeln!(s, "\n{:<22} {:<6} {:>10} {:>10}  what", "plausibility", "status", "value", "limit");
+            let _ = writeln!(
+                s,
+                "\n{:<22} {:<6} {:>10} {:>10}  what",
+                "plausibility", "status", "value", "limit"
+            );
             for p in &self.plausibility {
-                let _ = writeln!(s, "{:<22} {:<6} {:>10.4} {:>10.4}  {}", p.id, p.status.as_str(), p.value, p.limit, p.what);
+                let _ = writeln!(
+                    s,
+                    "{:<22} {:<6} {:>10.4} {:>10.4}  {}",
+                    p.id,
+                    p.status.as_str(),
+                    p.value,
+                    p.limit,
+                    p.what
+                );
             }
         }
         if !self.errors.is_empty() {

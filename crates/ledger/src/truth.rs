@@ -43,7 +43,11 @@ pub struct SamplingOptions {
 impl Default for SamplingOptions {
     /// Seed 2014, 8 points of the case, 64 perturbed samples.
     fn default() -> Self {
-        SamplingOptions { seed: 2014, case_points: 8, perturbed: 64 }
+        SamplingOptions {
+            seed: 2014,
+            case_points: 8,
+            perturbed: 64,
+        }
     }
 }
 
@@ -163,7 +167,13 @@ fn linearisation(robot: &Robot) -> Option<(Vec<f64>, Vec<f64>)> {
     Some((a, b))
 }
 
-fn common(case: &Case, robot: &Robot, t: f64, s: &Slots, lin: &Option<(Vec<f64>, Vec<f64>)>) -> Common {
+fn common(
+    case: &Case,
+    robot: &Robot,
+    t: f64,
+    s: &Slots,
+    lin: &Option<(Vec<f64>, Vec<f64>)>,
+) -> Common {
     let mut vals = Vec::new();
     let qe = gait::theta_eq();
     let g0 = robot.gravity(&qe);
@@ -176,7 +186,9 @@ fn common(case: &Case, robot: &Robot, t: f64, s: &Slots, lin: &Option<(Vec<f64>,
         vals.extend(a.iter().enumerate().map(|(k, v)| (s.a + k, *v)));
         vals.extend(b.iter().enumerate().map(|(k, v)| (s.b + k, *v)));
     }
-    let Ok(red) = gait::reduce(robot, &case.gait) else { return Common { vals } };
+    let Ok(red) = gait::reduce(robot, &case.gait) else {
+        return Common { vals };
+    };
     let cos = (red.omega * t).cos();
     for (n, v) in [
         ("M1", red.m1),
@@ -192,10 +204,18 @@ fn common(case: &Case, robot: &Robot, t: f64, s: &Slots, lin: &Option<(Vec<f64>,
     ] {
         vals.push((q(n), v));
     }
-    let Ok(cf) = ClosedForm::solve(&red, &case.gait) else { return Common { vals } };
+    let Ok(cf) = ClosedForm::solve(&red, &case.gait) else {
+        return Common { vals };
+    };
     if cf.regime() == gait::Regime::Exponential {
         let c = cf.coefficients();
-        for (n, v) in [("C1", c.c1), ("C2", c.c2), ("C3", c.c3), ("r1", c.r1), ("r2", c.r2)] {
+        for (n, v) in [
+            ("C1", c.c1),
+            ("C2", c.c2),
+            ("C3", c.c3),
+            ("r1", c.r1),
+            ("r2", c.r2),
+        ] {
             if let Some(v) = v {
                 vals.push((q(n), v));
             }
@@ -225,7 +245,15 @@ fn common(case: &Case, robot: &Robot, t: f64, s: &Slots, lin: &Option<(Vec<f64>,
     Common { vals }
 }
 
-fn table(case: &Case, robot: Option<&Robot>, th: &Vector5, dth: &Vector5, t: f64, common: Option<&Common>, s: &Slots) -> Vec<f64> {
+fn table(
+    case: &Case,
+    robot: Option<&Robot>,
+    th: &Vector5,
+    dth: &Vector5,
+    t: f64,
+    common: Option<&Common>,
+    s: &Slots,
+) -> Vec<f64> {
     let reg = Registry::get();
     let mut v = vec![f64::NAN; reg.len()];
     let p = &case.robot;
@@ -301,42 +329,75 @@ impl ModelTruth {
         for k in 0..opts.case_points {
             let (th, dth, t) = random_state(case, &mut rng);
             let th = if k == 0 { gait::theta_eq() } else { th };
-            points.push(Point { sample: 0, theta: th, dtheta: dth, t });
+            points.push(Point {
+                sample: 0,
+                theta: th,
+                dtheta: dth,
+                t,
+            });
         }
         for _ in 0..opts.perturbed {
             let c = perturb(case, &mut rng);
             let (th, dth, t) = random_state(&c, &mut rng);
-            points.push(Point { sample: samples.len(), theta: th, dtheta: dth, t });
+            points.push(Point {
+                sample: samples.len(),
+                theta: th,
+                dtheta: dth,
+                t,
+            });
             samples.push(c);
         }
         let all = Reading::all();
-        let readings = all.iter().map(|r| ReadingInfo::from_label(&r.label())).collect();
+        let readings = all
+            .iter()
+            .map(|r| ReadingInfo::from_label(&r.label()))
+            .collect();
         let mut robots = Vec::new();
         let mut tables = Vec::new();
         for r in &all {
             let cases: Vec<Case> = samples.iter().map(|c| c.with_reading(r)).collect();
             let rob: Vec<Option<Robot>> = cases.iter().map(|c| c.robot().ok()).collect();
-            let lins: Vec<_> = rob.iter().map(|r| r.as_ref().and_then(linearisation)).collect();
+            let lins: Vec<_> = rob
+                .iter()
+                .map(|r| r.as_ref().and_then(linearisation))
+                .collect();
             let mut rand_t = Vec::with_capacity(points.len());
             let mut eq_t = Vec::with_capacity(points.len());
             for p in &points {
                 let c = &cases[p.sample];
                 let robot = rob[p.sample].as_ref();
                 let com = robot.map(|rb| common(c, rb, p.t, &s, &lins[p.sample]));
-                let label = if p.sample == 0 { "case".to_string() } else { format!("perturbed #{}", p.sample) };
+                let label = if p.sample == 0 {
+                    "case".to_string()
+                } else {
+                    format!("perturbed #{}", p.sample)
+                };
                 rand_t.push(TruthTable {
                     values: table(c, robot, &p.theta, &p.dtheta, p.t, com.as_ref(), &s),
                     sample: label.clone(),
                 });
                 eq_t.push(TruthTable {
-                    values: table(c, robot, &gait::theta_eq(), &Vector5::zeros(), p.t, com.as_ref(), &s),
+                    values: table(
+                        c,
+                        robot,
+                        &gait::theta_eq(),
+                        &Vector5::zeros(),
+                        p.t,
+                        com.as_ref(),
+                        &s,
+                    ),
                     sample: label,
                 });
             }
             robots.push(rob);
             tables.push([rand_t, eq_t]);
         }
-        ModelTruth { readings, points, robots, tables }
+        ModelTruth {
+            readings,
+            points,
+            robots,
+            tables,
+        }
     }
 }
 
@@ -359,7 +420,10 @@ impl TruthSource for ModelTruth {
             At::Random => (p.theta, p.dtheta),
             At::ThetaEq => (gait::theta_eq(), Vector5::zeros()),
         };
-        robot.forward_dynamics(&th, &dth, &u).ok().map(|a| a.iter().copied().collect())
+        robot
+            .forward_dynamics(&th, &dth, &u)
+            .ok()
+            .map(|a| a.iter().copied().collect())
     }
 }
 
@@ -370,5 +434,13 @@ pub fn equilibrium_table(case: &Case) -> Option<Vec<f64>> {
     let lin = linearisation(&robot);
     let t = case.gait.t0;
     let com = common(case, &robot, t, &s, &lin);
-    Some(table(case, Some(&robot), &gait::theta_eq(), &Vector5::zeros(), t, Some(&com), &s))
+    Some(table(
+        case,
+        Some(&robot),
+        &gait::theta_eq(),
+        &Vector5::zeros(),
+        t,
+        Some(&com),
+        &s,
+    ))
 }
