@@ -185,15 +185,29 @@ pub fn parse_five(s: &str) -> Result<[f64; 5], String> {
     Ok(out)
 }
 
+/// Map a gait error to the CLI's exit codes: bad input and ill-posed cases are input errors (2),
+/// integrator and dynamics failures are computation failures (1).
+pub fn gait_error(e: gait::GaitError) -> CliError {
+    use gait::GaitError as G;
+    match e {
+        G::Case(_) | G::Param(_) | G::IllPosed(_) => CliError::Input(one_line(&e.to_string())),
+        _ => CliError::Failed(one_line(&e.to_string())),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::parse_five;
 
     #[test]
     fn parse_five_accepts_five_numbers_and_names_the_bad_entry() {
-        assert_eq!(
-            parse_five("1, 2,3,4,5.5").unwrap(),
-            [1.0, 2.0, 3.0, 4.0, 5.5]
+        // Exact: these decimal literals parse to the same f64 on both sides.
+        let parsed = parse_five("1, 2,3,4,5.5").unwrap();
+        assert!(
+            parsed
+                .iter()
+                .zip([1.0, 2.0, 3.0, 4.0, 5.5])
+                .all(|(a, b)| a.to_bits() == f64::to_bits(b))
         );
         assert!(parse_five("1,2,3,4").unwrap_err().contains("got 4"));
         assert!(parse_five("1,2,x,4,5").unwrap_err().contains("entry 3"));
@@ -202,15 +216,5 @@ mod tests {
                 .unwrap_err()
                 .contains("not finite")
         );
-    }
-}
-
-/// Map a gait error to the CLI's exit codes: bad input and ill-posed cases are input errors (2),
-/// integrator and dynamics failures are computation failures (1).
-pub fn gait_error(e: gait::GaitError) -> CliError {
-    use gait::GaitError as G;
-    match e {
-        G::Case(_) | G::Param(_) | G::IllPosed(_) => CliError::Input(one_line(&e.to_string())),
-        _ => CliError::Failed(one_line(&e.to_string())),
     }
 }
