@@ -24,4 +24,16 @@ fn main() {
         );
     }
     println!("checked in {:.0} ms", elapsed.as_secs_f64() * 1e3);
+    let case = gait::Case::default();
+    let printed = ledger.chain_theta1(&case, ledger::Chain::Printed);
+    let corrected = ledger.chain_theta1(&case, ledger::Chain::Corrected);
+    let truth = gait::reduce(&case.robot().expect("robot"), &case.gait)
+        .and_then(|r| gait::ClosedForm::solve(&r, &case.gait));
+    if let (Some(p), Some(c), Ok(cf)) = (printed, corrected, truth) {
+        println!("\n  t      printed chain   corrected chain   gait θ1,d");
+        for i in 0..=10 {
+            let t = case.gait.t0 + (case.gait.tf - case.gait.t0) * f64::from(i) / 10.0;
+            println!("{t:5.2} {:16.6} {:17.9} {:11.9}", p(t), c(t), cf.theta1(t));
+        }
+    }
 }
