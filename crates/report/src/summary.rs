@@ -56,7 +56,11 @@ pub enum CheckStatus {
 impl CheckStatus {
     /// `Pass` if `ok`.
     pub fn from_ok(ok: bool) -> CheckStatus {
-        if ok { CheckStatus::Pass } else { CheckStatus::Fail }
+        if ok {
+            CheckStatus::Pass
+        } else {
+            CheckStatus::Fail
+        }
     }
 }
 
@@ -139,7 +143,9 @@ impl SummaryFormat {
             Value::Number(n) => {
                 if n.is_f64() {
                     match n.as_f64().and_then(|x| self.round(x)) {
-                        Some(r) => serde_json::Number::from_f64(r).map_or(Value::Null, Value::Number),
+                        Some(r) => {
+                            serde_json::Number::from_f64(r).map_or(Value::Null, Value::Number)
+                        }
                         None => Value::Null,
                     }
                 } else {

@@ -37,7 +37,10 @@ fn writes_a_directory_of_files_in_order() {
     let d = temp_dir("dir").join("nested/report");
     write_files(&d, &[("a.svg", "<svg/>"), ("summary.json", "{}\n")]).expect("write");
     assert_eq!(fs::read_to_string(d.join("a.svg")).expect("a"), "<svg/>");
-    assert_eq!(fs::read_to_string(d.join("summary.json")).expect("s"), "{}\n");
+    assert_eq!(
+        fs::read_to_string(d.join("summary.json")).expect("s"),
+        "{}\n"
+    );
     assert!(leftovers(&d).is_empty());
 }
 

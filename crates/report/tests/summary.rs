@@ -36,8 +36,14 @@ fn sample() -> Summary {
             },
         ],
         sections: vec![
-            ("reduced".into(), json!({"M1": 1.23456789, "H1": -98.7654321, "nfev": 1234})),
-            ("case".into(), json!({"b": 1, "a": [0.1, 0.30000000000000004]})),
+            (
+                "reduced".into(),
+                json!({"M1": 1.23456789, "H1": -98.7654321, "nfev": 1234}),
+            ),
+            (
+                "case".into(),
+                json!({"b": 1, "a": [0.1, 0.30000000000000004]}),
+            ),
         ],
     }
 }
@@ -66,7 +72,10 @@ fn rounding_rules() {
     assert!(s.contains("\"value\": null"), "{s}");
     // Integers stay integers; 0.1 + 0.2 noise is rounded away.
     assert!(s.contains("\"nfev\": 1234"), "{s}");
-    assert!(s.contains("0.3\n") || s.contains("0.3,") || s.contains("0.3 "), "{s}");
+    assert!(
+        s.contains("0.3\n") || s.contains("0.3,") || s.contains("0.3 "),
+        "{s}"
+    );
     assert!(!s.contains("0.30000000000000004"), "{s}");
 }
 

@@ -133,7 +133,11 @@ pub(crate) fn full(size: (u32, u32)) -> Rect {
 pub(crate) fn font(px: f64, color: RGBColor, h: HPos, v: VPos) -> TextStyle<'static> {
     // The SVG backend writes font-size = size / 1.24 (its point-to-pixel factor); undo it so
     // the written size is `px`.
-    let desc = FontDesc::new(FontFamily::Name(style::FONT_FAMILY), uf(px) * 1.24, FontStyle::Normal);
+    let desc = FontDesc::new(
+        FontFamily::Name(style::FONT_FAMILY),
+        uf(px) * 1.24,
+        FontStyle::Normal,
+    );
     TextStyle {
         font: desc,
         color: color.to_backend_color(),
@@ -238,10 +242,11 @@ impl Axis {
         if hi <= lo {
             hi = lo + 1.0;
         }
+        // At most ~7 labelled decades; the ends move out to labelled decades.
+        let every = (((hi - lo) as i64 + 6) / 7).max(1);
+        let lo = (lo / every as f64).floor() * every as f64;
+        let hi = (hi / every as f64).ceil() * every as f64;
         let span = (hi - lo) as i64;
-        // At most ~7 labelled decades.
-        let every = (span + 6) / 7;
-        let every = every.max(1);
         let mut ticks = Vec::new();
         let mut labels = Vec::new();
         let mut minor = Vec::new();
@@ -439,7 +444,14 @@ impl Panel {
             if self.decor.x_labels
                 && let Some(l) = self.x.labels.get(i)
             {
-                text(area, l, (x, p.y1 + u(4)), STYLE.tick_px, (HPos::Center, VPos::Top), false)?;
+                text(
+                    area,
+                    l,
+                    (x, p.y1 + u(4)),
+                    STYLE.tick_px,
+                    (HPos::Center, VPos::Top),
+                    false,
+                )?;
             }
         }
         for t in &self.x.minor {
@@ -456,7 +468,14 @@ impl Panel {
             if self.decor.y_labels
                 && let Some(l) = self.y.labels.get(i)
             {
-                text(area, l, (p.x0 - u(5), y), STYLE.tick_px, (HPos::Right, VPos::Center), false)?;
+                text(
+                    area,
+                    l,
+                    (p.x0 - u(5), y),
+                    STYLE.tick_px,
+                    (HPos::Right, VPos::Center),
+                    false,
+                )?;
             }
         }
         for t in &self.y.minor {
@@ -504,7 +523,13 @@ impl Panel {
 
     /// Draws a series of data points (x, y) in `st`; non-finite or unrepresentable points
     /// break the line.
-    pub fn series(&self, area: &Area, xs: &[f64], ys: &[f64], st: &SeriesStyle) -> Result<(), FigureError> {
+    pub fn series(
+        &self,
+        area: &Area,
+        xs: &[f64],
+        ys: &[f64],
+        st: &SeriesStyle,
+    ) -> Result<(), FigureError> {
         let mut segments: Vec<Vec<(i32, i32)>> = vec![Vec::new()];
         let mut points = Vec::new();
         for (x, y) in xs.iter().zip(ys) {
@@ -706,10 +731,15 @@ pub(crate) fn draw_marker(
                 .map_err(draw_err)?;
             area.draw(&Circle::new(p, r, line)).map_err(draw_err)
         }
-        Marker::Dot => area.draw(&Circle::new(p, r, color.filled())).map_err(draw_err),
+        Marker::Dot => area
+            .draw(&Circle::new(p, r, color.filled()))
+            .map_err(draw_err),
         Marker::Square => {
-            area.draw(&Rectangle::new([(x - r, y - r), (x + r, y + r)], style::WHITE.filled()))
-                .map_err(draw_err)?;
+            area.draw(&Rectangle::new(
+                [(x - r, y - r), (x + r, y + r)],
+                style::WHITE.filled(),
+            ))
+            .map_err(draw_err)?;
             outline(area, (x - r, y - r), (x + r, y + r), line)
         }
         Marker::Triangle => {
@@ -721,10 +751,16 @@ pub(crate) fn draw_marker(
             .map_err(draw_err)
         }
         Marker::Cross => {
-            area.draw(&PathElement::new(vec![(x - r, y - r), (x + r, y + r)], line))
-                .map_err(draw_err)?;
-            area.draw(&PathElement::new(vec![(x - r, y + r), (x + r, y - r)], line))
-                .map_err(draw_err)
+            area.draw(&PathElement::new(
+                vec![(x - r, y - r), (x + r, y + r)],
+                line,
+            ))
+            .map_err(draw_err)?;
+            area.draw(&PathElement::new(
+                vec![(x - r, y + r), (x + r, y - r)],
+                line,
+            ))
+            .map_err(draw_err)
         }
         Marker::Diamond => {
             let h = r + S;
@@ -786,12 +822,20 @@ fn row_height() -> i32 {
 /// Height of a legend strip holding `entries` in `width` pixels (0 if empty).
 pub(crate) fn legend_height(width: i32, entries: &[LegendEntry]) -> i32 {
     let rows = legend_rows(width, entries).len() as i32;
-    if rows == 0 { 0 } else { rows * row_height() + u(4) }
+    if rows == 0 {
+        0
+    } else {
+        rows * row_height() + u(4)
+    }
 }
 
 /// Draws the legend as rows of entries in the strip `rect` (above the plot, so it never
 /// hides data). Rows are centred horizontally.
-pub(crate) fn draw_legend(area: &Area, rect: Rect, entries: &[LegendEntry]) -> Result<(), FigureError> {
+pub(crate) fn draw_legend(
+    area: &Area,
+    rect: Rect,
+    entries: &[LegendEntry],
+) -> Result<(), FigureError> {
     let rh = row_height();
     for (i, row) in legend_rows(rect.width(), entries).iter().enumerate() {
         let total: i32 = row.iter().map(|e| entry_width(e)).sum::<i32>() - ENTRY_GAP;
@@ -803,7 +847,13 @@ pub(crate) fn draw_legend(area: &Area, rect: Rect, entries: &[LegendEntry]) -> R
                 draw_line(area, &[(x, y), (x + SAMPLE_W, y)], &st)?;
             }
             if let Some(m) = st.marker {
-                draw_marker(area, (x + SAMPLE_W / 2, y), m, st.color, u(STYLE.marker_radius))?;
+                draw_marker(
+                    area,
+                    (x + SAMPLE_W / 2, y),
+                    m,
+                    st.color,
+                    u(STYLE.marker_radius),
+                )?;
             }
             text(
                 area,
@@ -833,7 +883,9 @@ pub(crate) fn finite_range<'a, I: IntoIterator<Item = &'a [f64]>>(slices: I) -> 
 }
 
 /// Range of the finite positive values of several slices, or `None`.
-pub(crate) fn positive_range<'a, I: IntoIterator<Item = &'a [f64]>>(slices: I) -> Option<(f64, f64)> {
+pub(crate) fn positive_range<'a, I: IntoIterator<Item = &'a [f64]>>(
+    slices: I,
+) -> Option<(f64, f64)> {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     for s in slices {

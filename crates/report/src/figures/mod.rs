@@ -17,23 +17,23 @@
 //! on no other crate of the workspace. Non-finite samples are gaps in a line, never an error.
 
 pub(crate) mod canvas;
-// mod eigen;
-// mod energy;
-// mod heat;
+mod eigen;
+mod energy;
+mod heat;
 mod joints;
-// mod sweep;
+mod sweep;
 mod theta1;
 mod torques;
-// mod walking;
+mod walking;
 
-// pub use eigen::{EigenInput, eigenvalues};
-// pub use energy::{EnergyInput, energy_drift};
-// pub use heat::{AsymmetryInput, asymmetry};
+pub use eigen::{EigenInput, eigenvalues};
+pub use energy::{EnergyInput, energy_drift};
+pub use heat::{AsymmetryInput, asymmetry};
 pub use joints::{JointsInput, joints};
-// pub use sweep::{SweepHeatmapInput, SweepLineInput, sweep_heatmap, sweep_line};
+pub use sweep::{SweepHeatmapInput, SweepLineInput, sweep_heatmap, sweep_line};
 pub use theta1::{Theta1Input, theta1, theta1_differences};
 pub use torques::{TorquesInput, torques};
-// pub use walking::{Pose, WalkingInput, WalkingSeries, walking};
+pub use walking::{Pose, WalkingInput, WalkingSeries, walking};
 
 /// A rendered figure: what the report embeds and writes to `file_name`.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

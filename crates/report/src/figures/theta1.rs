@@ -191,7 +191,11 @@ pub fn theta1_differences(input: &Theta1Input) -> Result<Figure, FigureError> {
         max_abs_diff(&input.closed_form, &input.numeric).map_or("n/a".to_string(), format_value)
     );
     if let Some(d) = &d_pr {
-        let m = d.iter().copied().filter(|v| v.is_finite()).fold(0.0, f64::max);
+        let m = d
+            .iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max);
         caption.push_str(&format!(
             "; printed (15) vs closed form (max {} rad) is the error of the printed solution",
             format_value(m)

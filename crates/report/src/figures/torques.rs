@@ -35,11 +35,12 @@ pub fn torques(input: &TorquesInput) -> Result<Figure, FigureError> {
     for (i, u) in input.u.iter().enumerate() {
         check_len(FIG, &format!("u[{i}]"), n, u)?;
     }
-    let (ulo, uhi) = canvas::finite_range(input.u.iter().map(|v| v.as_slice())).ok_or_else(
-        || FigureError::NoData {
-            figure: FIG.to_string(),
-        },
-    )?;
+    let (ulo, uhi) =
+        canvas::finite_range(input.u.iter().map(|v| v.as_slice())).ok_or_else(|| {
+            FigureError::NoData {
+                figure: FIG.to_string(),
+            }
+        })?;
     let (tlo, thi) = canvas::finite_range([input.t.as_slice()]).unwrap_or((0.0, 1.0));
     let (u1lo, u1hi) = canvas::finite_range([input.u[0].as_slice()]).unwrap_or((-1.0, 1.0));
     let zero_style = SeriesStyle::dashed(style::GREY).width(STYLE.thin_line_width + 1);
