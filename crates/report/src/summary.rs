@@ -257,6 +257,14 @@ impl Summary {
         })
     }
 
+    /// The summary as it reads back from its JSON text: rounded by `fmt`, non-finite
+    /// numbers as NaN. Compare this, not the raw values, with a baseline.
+    pub fn rounded(&self, fmt: &SummaryFormat) -> Summary {
+        // The text is produced by `to_json_string`, so reading it back cannot fail; the
+        // fallback keeps the function total.
+        Summary::from_json_str(&self.to_json_string(fmt)).unwrap_or_else(|_| self.clone())
+    }
+
     /// Whether every check passes.
     pub fn all_checks_pass(&self) -> bool {
         self.checks.iter().all(|c| c.status == CheckStatus::Pass)
