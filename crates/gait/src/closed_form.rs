@@ -164,43 +164,82 @@ pub(crate) fn sinc(x: f64) -> f64 {
     }
 }
 
+/// Everything the solution needs from the homogeneous solutions at one time:
+/// ρ(σ), ρ(τ), ρ'(σ), ρ'(τ) and Q, dQ/dt, d²Q/dt².
+#[derive(Clone, Copy, Debug)]
+struct Basis {
+    rs: f64,
+    rt: f64,
+    drs: f64,
+    drt: f64,
+    q: f64,
+    dq: f64,
+    ddq: f64,
+}
+
+/// Constants of the homogeneous solutions that depend only on L.
+#[derive(Clone, Copy, Debug)]
+enum Consts {
+    /// em(2r, L) = expm1(−2rL)/(2r) and 1 + e^{−rL}.
+    Exp { el2: f64, qden: f64 },
+    /// S(L) = L sinc(ωL) = sin(ωL)/ω and cos(ωL/2).
+    Osc { sl: f64, cl2: f64 },
+}
+
 impl Kind {
-    /// ρ(x) = S(x)/S(L).
-    fn rho(self, x: f64, l: f64) -> f64 {
+    fn consts(self, l: f64) -> Consts {
         match self {
-            Kind::Exp { r } => (-r * (l - x)).exp() * em(2.0 * r, x) / em(2.0 * r, l),
-            Kind::Osc { w } => x * sinc(w * x) / (l * sinc(w * l)),
+            Kind::Exp { r } => Consts::Exp {
+                el2: em(2.0 * r, l),
+                qden: 1.0 + (-r * l).exp(),
+            },
+            Kind::Osc { w } => Consts::Osc {
+                sl: l * sinc(w * l),
+                cl2: (0.5 * w * l).cos(),
+            },
         }
     }
 
-    /// dρ/dx = S'(x)/S(L).
-    fn drho(self, x: f64, l: f64) -> f64 {
-        match self {
-            Kind::Exp { r } => {
-                (-r * (l - x)).exp() * (1.0 + (-2.0 * r * x).exp()) / (-2.0 * em(2.0 * r, l))
-            }
-            Kind::Osc { w } => (w * x).cos() / (l * sinc(w * l)),
-        }
-    }
-
-    /// Q, dQ/dt, d²Q/dt² at σ = tf − t, τ = t − t0 (Q̈ + λQ = −1, Q = 0 at both ends).
-    fn q(self, sigma: f64, tau: f64, l: f64) -> (f64, f64, f64) {
-        match self {
-            Kind::Exp { r } => {
-                let den = 1.0 + (-r * l).exp();
+    /// The stable forms of the module documentation, sharing transcendental evaluations:
+    /// for λ ≤ 0 four (e^{−rσ}, e^{−rτ}, expm1(−rσ), expm1(−rτ)), all with exponents ≤ 0.
+    fn basis(self, consts: Consts, sigma: f64, tau: f64) -> Basis {
+        match (self, consts) {
+            (Kind::Exp { r }, Consts::Exp { el2, qden }) => {
                 let (es, et) = ((-r * sigma).exp(), (-r * tau).exp());
                 let (ms, mt) = (em(r, sigma), em(r, tau));
-                (ms * mt / den, (es * mt - ms * et) / den, -(es + et) / den)
+                // em(2r, x) = em(r, x)(1 + e^{−rx})/2, since e^{−2y} − 1 = (e^{−y} − 1)(e^{−y} + 1).
+                Basis {
+                    rs: et * ms * (1.0 + es) * 0.5 / el2,
+                    rt: es * mt * (1.0 + et) * 0.5 / el2,
+                    drs: et * (1.0 + es * es) / (-2.0 * el2),
+                    drt: es * (1.0 + et * et) / (-2.0 * el2),
+                    q: ms * mt / qden,
+                    dq: (es * mt - ms * et) / qden,
+                    ddq: -(es + et) / qden,
+                }
             }
-            Kind::Osc { w } => {
-                let c = (0.5 * w * l).cos();
+            (Kind::Osc { w }, Consts::Osc { sl, cl2 }) => {
                 let d = 0.5 * (sigma - tau);
-                (
-                    0.5 * sigma * tau * sinc(0.5 * w * sigma) * sinc(0.5 * w * tau) / c,
-                    d * sinc(w * d) / c,
-                    -(w * d).cos() / c,
-                )
+                Basis {
+                    rs: sigma * sinc(w * sigma) / sl,
+                    rt: tau * sinc(w * tau) / sl,
+                    drs: (w * sigma).cos() / sl,
+                    drt: (w * tau).cos() / sl,
+                    q: 0.5 * sigma * tau * sinc(0.5 * w * sigma) * sinc(0.5 * w * tau) / cl2,
+                    dq: d * sinc(w * d) / cl2,
+                    ddq: -(w * d).cos() / cl2,
+                }
             }
+            // `consts` is always built from the same kind.
+            _ => Basis {
+                rs: f64::NAN,
+                rt: f64::NAN,
+                drs: f64::NAN,
+                drt: f64::NAN,
+                q: f64::NAN,
+                dq: f64::NAN,
+                ddq: f64::NAN,
+            },
         }
     }
 }
@@ -213,6 +252,7 @@ pub struct ClosedForm {
     lambda: f64,
     regime: Regime,
     kind: Kind,
+    consts: Consts,
     /// K/M1 and F/M1.
     kc: f64,
     fc: f64,
@@ -306,6 +346,7 @@ impl ClosedForm {
             lambda,
             regime,
             kind,
+            consts: kind.consts(len),
             kc,
             fc,
             len,
@@ -376,7 +417,7 @@ impl ClosedForm {
     }
 
     /// R, dR/dt, d²R/dt²: R̈ + λR = cos Ωt with R(t0) = R(tf) = 0.
-    fn forcing(&self, t: f64, sigma: f64, tau: f64) -> (f64, f64, f64) {
+    fn forcing(&self, t: f64, sigma: f64, tau: f64, basis: &Basis) -> (f64, f64, f64) {
         let om = self.bvp.omega;
         let (s, c) = (om * t).sin_cos();
         let (l, c0, cf) = (self.len, self.c0, self.cf);
@@ -395,12 +436,12 @@ impl ClosedForm {
                     (-om * om * c * dl - c0 * ddd(sigma) - cf * ddd(tau)) / den,
                 )
             }
-            kind => {
+            _ => {
                 let den = self.lambda - om * om;
-                let (rs, rt) = (kind.rho(sigma, l), kind.rho(tau, l));
+                let (rs, rt) = (basis.rs, basis.rt);
                 (
                     (c - c0 * rs - cf * rt) / den,
-                    (-om * s + c0 * kind.drho(sigma, l) - cf * kind.drho(tau, l)) / den,
+                    (-om * s + c0 * basis.drs - cf * basis.drt) / den,
                     (-om * om * c + self.lambda * (c0 * rs + cf * rt)) / den,
                 )
             }
@@ -410,16 +451,15 @@ impl ClosedForm {
     /// θ1, θ̇1, θ̈1 at time t, all analytic.
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
         let (sigma, tau) = (self.bvp.tf - t, t - self.bvp.t0);
-        let (l, kind) = (self.len, self.kind);
+        let b = self.kind.basis(self.consts, sigma, tau);
         let (th0, th1) = (self.bvp.theta10, self.bvp.theta1f);
-        let hom = th0 * kind.rho(sigma, l) + th1 * kind.rho(tau, l);
-        let dhom = -th0 * kind.drho(sigma, l) + th1 * kind.drho(tau, l);
-        let (q, dq, ddq) = kind.q(sigma, tau, l);
-        let (r, dr, ddr) = self.forcing(t, sigma, tau);
+        let hom = th0 * b.rs + th1 * b.rt;
+        let dhom = -th0 * b.drs + th1 * b.drt;
+        let (r, dr, ddr) = self.forcing(t, sigma, tau, &b);
         (
-            hom + self.kc * q - self.fc * r,
-            dhom + self.kc * dq - self.fc * dr,
-            -self.lambda * hom + self.kc * ddq - self.fc * ddr,
+            hom + self.kc * b.q - self.fc * r,
+            dhom + self.kc * b.dq - self.fc * dr,
+            -self.lambda * hom + self.kc * b.ddq - self.fc * ddr,
         )
     }
 

@@ -139,6 +139,24 @@ pub enum GaitError {
         /// Which matrix.
         what: &'static str,
     },
+    /// The integrator failed.
+    #[error("integrating {what} failed: {source}")]
+    Integrator {
+        /// What was being integrated.
+        what: &'static str,
+        /// dopri's error.
+        #[source]
+        source: dopri::Error,
+    },
+    /// The mass matrix M(θ) stopped being positive definite during the closed-loop simulation.
+    #[error("closed loop at t = {t}: {source}")]
+    Dynamics {
+        /// Time of the failure.
+        t: f64,
+        /// The model's error.
+        #[source]
+        source: model::DynamicsError,
+    },
     /// The eigenvalue solver did not converge.
     #[error("eigenvalues of A in (4) did not converge")]
     Eigen,

@@ -10,13 +10,20 @@
 
 pub mod case;
 pub mod closed_form;
+pub mod crosscheck;
 pub mod error;
 pub mod reduce;
+pub mod report;
+pub mod simulate;
 
 pub use case::{Case, ControlParams, GaitParams, Projection, Reading, SolverParams, Warning};
 pub use closed_form::{ClosedForm, Coefficients, ReducedBvp, Regime};
 pub use error::{CaseError, GaitError, IllPosed};
 pub use reduce::{Assumptions, Reduced, desired, projection_weights, reduce};
+pub use report::{ReduceReport, reduce_report};
+pub use simulate::{
+    ComputedTorque, Series, SimOptions, Simulation, SimulationReport, simulate, simulate_with,
+};
 
 use model::Vector5;
 

@@ -1,0 +1,376 @@
+//! The computed-torque closed loop (16)–(17) on the full nonlinear model (3).
+//!
+//! The controller (17) with the convention's D_true,
+//!
+//! U = D_true⁻¹ [M(θ)(θ̈d − Kv(θ̇ − θ̇d) − Kp(θ − θd)) + H(θ, θ̇) + G(θ)],
+//!
+//! drives the plant's forward dynamics θ̈ = M(θ)⁻¹ (D_true U − H − G) (Cholesky), integrated by
+//! dopri with the state (θ, θ̇, W), where W = ∫ θ̇ᵀ D_true U dt is the work of the joint torques.
+//! Along an exact solution the error e = θ − θd obeys (16), ë + Kv ė + Kp e = 0, and the energy
+//! E = T + V obeys E(t) − E(t0) = W(t): both are checks of the whole chain (model, controller,
+//! integrator).
+//!
+//! Maxima over the step (torques, tracking error) are taken on the dense output at every step
+//! end and [`SimOptions::per_step`] − 1 interior points per step; each max|U_i| is then refined
+//! by a golden-section search around its best sample. The energy balance is evaluated on the
+//! integrator's states at every step end (between them the dense output's own interpolation
+//! error would be measured, not the model's).
+
+use std::cell::Cell;
+use std::fmt::Write as _;
+
+use model::{Matrix5, Robot, Vector5};
+use nalgebra::Cholesky;
+use serde::Serialize;
+
+use crate::case::{Case, ControlParams, GaitParams};
+use crate::closed_form::{ClosedForm, Regime};
+use crate::error::GaitError;
+use crate::reduce::{Assumptions, Reduced, reduce};
+
+/// The computed-torque law (17) for one gait: θd(t) from the closed form and (6)–(9),
+/// diagonal gains Kp, Kv.
+#[derive(Clone, Debug)]
+pub struct ComputedTorque<'a> {
+    robot: &'a Robot,
+    cf: &'a ClosedForm,
+    asm: Assumptions,
+    kp: Vector5,
+    kv: Vector5,
+    d: Matrix5,
+    d_inv: Matrix5,
+}
+
+impl<'a> ComputedTorque<'a> {
+    /// The controller for a robot, a solved reduced model and the gains.
+    pub fn new(
+        robot: &'a Robot,
+        cf: &'a ClosedForm,
+        gait: &GaitParams,
+        control: &ControlParams,
+    ) -> ComputedTorque<'a> {
+        ComputedTorque {
+            robot,
+            cf,
+            asm: Assumptions::new(gait),
+            kp: Vector5::from(control.kp),
+            kv: Vector5::from(control.kv),
+            d: robot.torque_map(),
+            d_inv: robot.torque_map_inverse(),
+        }
+    }
+
+    /// θd, θ̇d, θ̈d at time t ((6)–(9) with the closed-form θ1,d).
+    pub fn desired(&self, t: f64) -> (Vector5, Vector5, Vector5) {
+        let (th, dth, ddth) = self.cf.eval(t);
+        self.asm.apply(t, th, dth, ddth)
+    }
+
+    /// The joint torques U of (17) at state (θ, θ̇) and time t.
+    pub fn torque(&self, t: f64, q: &Vector5, dq: &Vector5) -> Vector5 {
+        self.torque_and_desired(t, q, dq).0
+    }
+
+    /// U of (17) and θd(t), sharing one evaluation of the desired trajectory.
+    fn torque_and_desired(&self, t: f64, q: &Vector5, dq: &Vector5) -> (Vector5, Vector5) {
+        let terms = self.robot.terms(q, dq);
+        let (tau, qd) = self.generalized_force(t, q, dq, &terms.m, &(terms.h + terms.g));
+        (self.d_inv * tau, qd)
+    }
+
+    /// D_true U = M(θ) v + H + G with v = θ̈d − Kv(θ̇ − θ̇d) − Kp(θ − θd); also returns θd.
+    fn generalized_force(
+        &self,
+        t: f64,
+        q: &Vector5,
+        dq: &Vector5,
+        m: &Matrix5,
+        hg: &Vector5,
+    ) -> (Vector5, Vector5) {
+        let (qd, dqd, ddqd) = self.desired(t);
+        let v = ddqd - self.kv.component_mul(&(dq - dqd)) - self.kp.component_mul(&(q - qd));
+        (m * v + hg, qd)
+    }
+}
+
+/// How much of the closed-loop run to keep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SimOptions {
+    /// Equally spaced samples t0..tf (inclusive) kept in [`Simulation::series`]; 0 keeps none
+    /// (the fast path for sweeps: the maxima are computed all the same).
+    pub samples: usize,
+    /// Dense-output points per accepted step (step ends included) on which the maxima are taken.
+    pub per_step: usize,
+}
+
+impl Default for SimOptions {
+    /// 201 series samples, 4 scan points per step.
+    fn default() -> Self {
+        SimOptions {
+            samples: 201,
+            per_step: 4,
+        }
+    }
+}
+
+/// The numbers `fivelink simulate` reports (DESIGN.md JSON keys).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SimulationReport {
+    /// max over [t0, tf] of |U_i(t)|, i = 1..5 (N m); U1 is what Assumption (5) says is zero.
+    pub max_abs_u: [f64; 5],
+    /// max over t and joints of |θ_i(t) − θd,i(t)| (rad).
+    pub max_tracking_error: f64,
+    /// Relative work–energy balance error: max_t |E(t) − E(t0) − W(t)| divided by the energy
+    /// scale max_t max(|W(t)|, T(t), |V(t) − V(t0)|) (see [`Simulation::energy_scale`]).
+    pub energy_balance_error: f64,
+    /// Right-hand-side evaluations (Hairer's count).
+    pub nfev: usize,
+    /// Accepted steps.
+    pub naccept: usize,
+    /// Rejected steps.
+    pub nreject: usize,
+}
+
+/// Sampled time series of a closed-loop run, for figures and the CSV.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Series {
+    /// Times.
+    pub t: Vec<f64>,
+    /// θ(t).
+    pub theta: Vec<[f64; 5]>,
+    /// θd(t).
+    pub theta_d: Vec<[f64; 5]>,
+    /// U(t) of (17).
+    pub u: Vec<[f64; 5]>,
+    /// E(t) = T + V.
+    pub energy: Vec<f64>,
+    /// W(t) = ∫ θ̇ᵀ D_true U dt.
+    pub work: Vec<f64>,
+}
+
+/// A closed-loop run of (17) on the full model.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    /// The reported numbers.
+    pub report: SimulationReport,
+    /// Where each max |U_i| is attained.
+    pub max_abs_u_time: [f64; 5],
+    /// max_t |E(t) − E(t0) − W(t)| in joules (the absolute balance error).
+    pub energy_balance_abs: f64,
+    /// The energy scale of the relative error: max_t max(|W(t)|, T(t), |V(t) − V(t0)|), J.
+    pub energy_scale: f64,
+    /// The reduced model the desired trajectory came from.
+    pub reduced: Reduced,
+    /// Its regime.
+    pub regime: Regime,
+    /// Sampled series ([`SimOptions::samples`] points).
+    pub series: Series,
+}
+
+impl Simulation {
+    /// The series as CSV: header `t,theta1..theta5,theta_d1..theta_d5,U1..U5`, one row per sample.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("t");
+        for p in ["theta", "theta_d", "U"] {
+            for i in 1..=5 {
+                let _ = write!(out, ",{p}{i}");
+            }
+        }
+        out.push('\n');
+        let s = &self.series;
+        for k in 0..s.t.len() {
+            let _ = write!(out, "{}", s.t[k]);
+            for x in s.theta[k].iter().chain(&s.theta_d[k]).chain(&s.u[k]) {
+                let _ = write!(out, ",{x}");
+            }
+            out.push('\n');
+        }
+        out
+    }
+}
+
+type Y = [f64; 11];
+
+fn split(y: &Y) -> (Vector5, Vector5) {
+    (
+        Vector5::from_column_slice(&y[0..5]),
+        Vector5::from_column_slice(&y[5..10]),
+    )
+}
+
+/// Golden-section search for the maximum of `f` on [a, b] (f unimodal there); returns (t, f(t)).
+fn golden_max(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let mut c = b - INV_PHI * (b - a);
+    let mut d = a + INV_PHI * (b - a);
+    let (mut fc, mut fd) = (f(c), f(d));
+    // 40 reductions shrink the bracket by 0.618^40 ≈ 4e-9; |U| is quadratic at an interior
+    // maximum, so the value is then exact to far below the integrator's tolerance.
+    for _ in 0..40 {
+        if fc > fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - INV_PHI * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + INV_PHI * (b - a);
+            fd = f(d);
+        }
+    }
+    if fc > fd { (c, fc) } else { (d, fd) }
+}
+
+/// Runs the closed loop of a case with [`SimOptions::default`]: reduce, solve (15), simulate (17).
+pub fn simulate(case: &Case) -> Result<Simulation, GaitError> {
+    simulate_with(case, &SimOptions::default())
+}
+
+/// Runs the closed loop of a case (see the module documentation).
+pub fn simulate_with(case: &Case, opts: &SimOptions) -> Result<Simulation, GaitError> {
+    case.validate()?;
+    let robot = case.robot()?;
+    let reduced = reduce(&robot, &case.gait)?;
+    let cf = ClosedForm::solve(&reduced, &case.gait)?;
+    let ctl = ComputedTorque::new(&robot, &cf, &case.gait, &case.control);
+    let (t0, tf) = (case.gait.t0, case.gait.tf);
+
+    let (qd0, dqd0, _) = ctl.desired(t0);
+    let q0 = qd0 + Vector5::from(case.control.initial_offset);
+    let mut y0: Y = [0.0; 11];
+    y0[0..5].copy_from_slice(q0.as_slice());
+    y0[5..10].copy_from_slice(dqd0.as_slice());
+
+    let failure: Cell<Option<(f64, model::DynamicsError)>> = Cell::new(None);
+    let rhs = |t: f64, y: &Y, dy: &mut Y| {
+        let (q, dq) = split(y);
+        let terms = robot.terms(&q, &dq);
+        let hg = terms.h + terms.g;
+        let tau = ctl.d * (ctl.d_inv * ctl.generalized_force(t, &q, &dq, &terms.m, &hg).0);
+        match Cholesky::new(terms.m) {
+            Some(ch) => {
+                let ddq = ch.solve(&(tau - hg));
+                dy[0..5].copy_from_slice(dq.as_slice());
+                dy[5..10].copy_from_slice(ddq.as_slice());
+                dy[10] = dq.dot(&tau);
+            }
+            None => {
+                failure.set(Some((
+                    t,
+                    model::DynamicsError::NotPositiveDefinite { theta: q.into() },
+                )));
+                dy.fill(f64::NAN);
+            }
+        }
+    };
+    let dopts = dopri::Options::default()
+        .rtol(case.solver.rtol)
+        .atol(case.solver.atol)
+        .dense(true);
+    let sol =
+        dopri::integrate(rhs, t0, &y0, tf, &dopts).map_err(|source| match failure.take() {
+            Some((t, source)) => GaitError::Dynamics { t, source },
+            None => GaitError::Integrator {
+                what: "the closed loop (17)",
+                source,
+            },
+        })?;
+    let stats = sol.stats();
+
+    let torque_at = |t: f64| -> Vector5 {
+        let (q, dq) = split(&sol.eval(t));
+        ctl.torque(t, &q, &dq)
+    };
+    let e0 = robot.kinetic_energy(&q0, &dqd0) + robot.potential_energy(&q0);
+    let v0 = robot.potential_energy(&q0);
+
+    // Scan grid: every step end and per_step − 1 interior points per step.
+    let per_step = opts.per_step.max(1);
+    let times = sol.times();
+    let mut grid = Vec::with_capacity(times.len() * per_step);
+    for w in times.windows(2) {
+        for j in 0..per_step {
+            grid.push(w[0] + (w[1] - w[0]) * (j as f64) / (per_step as f64));
+        }
+    }
+    grid.push(tf);
+
+    let mut best_u = [(0.0_f64, t0, 0usize); 5];
+    let mut max_err = 0.0_f64;
+    let mut bal = 0.0_f64;
+    let mut scale = 0.0_f64;
+    for (k, &t) in grid.iter().enumerate() {
+        let y = sol.eval(t);
+        let (q, dq) = split(&y);
+        let (u, qd) = ctl.torque_and_desired(t, &q, &dq);
+        for i in 0..5 {
+            if u[i].abs() > best_u[i].0 {
+                best_u[i] = (u[i].abs(), t, k);
+            }
+        }
+        max_err = max_err.max((q - qd).amax());
+    }
+    // The energy balance on the integrator's own states (every step end).
+    for (y, _) in sol.states().iter().zip(times) {
+        let (q, dq) = split(y);
+        let kin = robot.kinetic_energy(&q, &dq);
+        let pot = robot.potential_energy(&q);
+        bal = bal.max((kin + pot - e0 - y[10]).abs());
+        scale = scale.max(y[10].abs()).max(kin).max((pot - v0).abs());
+    }
+    let mut max_abs_u = [0.0; 5];
+    let mut max_abs_u_time = [t0; 5];
+    for i in 0..5 {
+        let (v, t, k) = best_u[i];
+        let (a, b) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+        let (tr, vr) = if b > a {
+            golden_max(a, b, |s| torque_at(s)[i].abs())
+        } else {
+            (t, v)
+        };
+        (max_abs_u[i], max_abs_u_time[i]) = if vr > v { (vr, tr) } else { (v, t) };
+    }
+
+    let mut series = Series::default();
+    if opts.samples > 0 {
+        let n = opts.samples.max(2);
+        for j in 0..n {
+            let t = if j + 1 == n {
+                tf
+            } else {
+                t0 + (tf - t0) * (j as f64) / ((n - 1) as f64)
+            };
+            let y = sol.eval(t);
+            let (q, dq) = split(&y);
+            let (u, qd) = ctl.torque_and_desired(t, &q, &dq);
+            series.t.push(t);
+            series.theta.push(q.into());
+            series.theta_d.push(qd.into());
+            series.u.push(u.into());
+            series
+                .energy
+                .push(robot.kinetic_energy(&q, &dq) + robot.potential_energy(&q));
+            series.work.push(y[10]);
+        }
+    }
+
+    Ok(Simulation {
+        report: SimulationReport {
+            max_abs_u,
+            max_tracking_error: max_err,
+            energy_balance_error: if scale > 0.0 { bal / scale } else { bal },
+            nfev: stats.nfev,
+            naccept: stats.naccept,
+            nreject: stats.nreject,
+        },
+        max_abs_u_time,
+        energy_balance_abs: bal,
+        energy_scale: scale,
+        reduced,
+        regime: cf.regime(),
+        series,
+    })
+}
