@@ -2,7 +2,9 @@
 //! `cargo run -p ledger --example ledger_json [DIR]`.
 
 fn main() {
-    let dir = std::env::args().nth(1).unwrap_or_else(|| "derivations/arous-boubaker-2014".into());
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "derivations/arous-boubaker-2014".into());
     match ledger::load(&dir) {
         Ok(l) => {
             let rep = l.check(&gait::Case::default());

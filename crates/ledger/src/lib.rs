@@ -105,30 +105,53 @@ impl Ledger {
     /// θ1,d(t) through the printed and the corrected chains against `gait`'s closed form for
     /// `case` (101 times over [t0, tf]; residual relative to max |θ1,d|).
     pub fn chain_results(&self, case: &gait::Case) -> Vec<ConsistencyResult> {
-        let Ok(robot) = case.robot() else { return Vec::new() };
-        let Ok(cf) = gait::reduce(&robot, &case.gait).and_then(|r| gait::ClosedForm::solve(&r, &case.gait)) else {
+        let Ok(robot) = case.robot() else {
+            return Vec::new();
+        };
+        let Ok(cf) =
+            gait::reduce(&robot, &case.gait).and_then(|r| gait::ClosedForm::solve(&r, &case.gait))
+        else {
             return Vec::new();
         };
         let mut out = Vec::new();
         for (chain, id, what) in [
-            (Chain::Printed, "eq15_chain", "θ1,d(t) of (15) computed from the paper alone (printed chain) vs the closed form of the true (14)"),
+            (
+                Chain::Printed,
+                "eq15_chain",
+                "θ1,d(t) of (15) computed from the paper alone (printed chain) vs the closed form of the true (14)",
+            ),
             (
                 Chain::Corrected,
                 "eq15_chain (corrected)",
                 "θ1,d(t) of (15) through every correction (corrected chain) vs the closed form of the true (14)",
             ),
         ] {
-            let Some(f) = self.chain_theta1(case, chain) else { continue };
+            let Some(f) = self.chain_theta1(case, chain) else {
+                continue;
+            };
             let (mut diff, mut scale) = (0.0f64, 0.0f64);
             for i in 0..=100 {
                 let t = case.gait.t0 + (case.gait.tf - case.gait.t0) * f64::from(i) / 100.0;
                 let (a, b) = (f(t), cf.theta1(t));
-                diff = diff.max(if a.is_finite() { (a - b).abs() } else { f64::INFINITY });
+                diff = diff.max(if a.is_finite() {
+                    (a - b).abs()
+                } else {
+                    f64::INFINITY
+                });
                 scale = scale.max(b.abs());
             }
             let residual = (diff / scale.max(check::TINY)).min(f64::MAX);
-            let status = if residual <= TOLERANCE { Status::Holds } else { Status::Fails };
-            out.push(ConsistencyResult { id: id.into(), what: what.into(), status, residual });
+            let status = if residual <= TOLERANCE {
+                Status::Holds
+            } else {
+                Status::Fails
+            };
+            out.push(ConsistencyResult {
+                id: id.into(),
+                what: what.into(),
+                status,
+                residual,
+            });
         }
         out
     }
@@ -215,7 +238,11 @@ impl Ledger {
     /// θ1,d(t) of (15) through a whole chain of claims: [`Chain::Printed`] as printed, or
     /// [`Chain::Corrected`] with every claim that has a correction replaced by it (the
     /// corrected chain should reproduce `gait`'s θ1,d(t) when the corrections are complete).
-    pub fn chain_theta1(&self, case: &gait::Case, chain: Chain) -> Option<impl Fn(f64) -> f64 + '_> {
+    pub fn chain_theta1(
+        &self,
+        case: &gait::Case,
+        chain: Chain,
+    ) -> Option<impl Fn(f64) -> f64 + '_> {
         let env = truth::equilibrium_table(case)?;
         let c = self.claims.iter().find(|c| c.id == "eq15")?;
         let body = match chain {
@@ -243,11 +270,15 @@ impl Ledger {
         Some(move |t: f64| {
             let mut e = env.clone();
             e[tq] = t;
-            Binder { defs: &defs, printed: Printed::All, env: &e }
-                .body(&body)
-                .ok()
-                .and_then(|v| v.first().copied())
-                .unwrap_or(f64::NAN)
+            Binder {
+                defs: &defs,
+                printed: Printed::All,
+                env: &e,
+            }
+            .body(&body)
+            .ok()
+            .and_then(|v| v.first().copied())
+            .unwrap_or(f64::NAN)
         })
     }
 }
