@@ -261,3 +261,66 @@ pub fn all_figures() -> Vec<Figure> {
     out.push(f::sweep_line(&sweep_line_input()).expect("sweep line"));
     out
 }
+
+/// A full report input with every synthetic figure and a few rows of each table, including
+/// characters that need escaping (`|`, `<`, `&`).
+pub fn report_input() -> report::document::ReportInput {
+    use report::document::{CaseEntry, CheckLine, ClaimLine, ConsistencyLine, Erratum};
+    use report::summary::CheckStatus;
+    report::document::ReportInput {
+        title: "fivelink: synthetic report".to_string(),
+        notes: vec!["Synthetic data for the writer tests; not a result.".to_string()],
+        case_summary: vec![
+            CaseEntry::new("robot.convention", "printed"),
+            CaseEntry::new("gait.alpha", "0.3"),
+        ],
+        claims: vec![
+            ClaimLine {
+                id: "M11".into(),
+                equation: "(3)".into(),
+                status: "holds".into(),
+                residual: 0.0,
+                holds_under: vec!["".into()],
+                diagnosis: String::new(),
+            },
+            ClaimLine {
+                id: "C2".into(),
+                equation: "(15)".into(),
+                status: "fails".into(),
+                residual: 0.25,
+                holds_under: vec!["robot.convention=hanging,gait.swing_sign=1".into()],
+                diagnosis: "sign of |K/H1| & <e^{r2 tf}> term".into(),
+            },
+        ],
+        errata: vec![Erratum {
+            equation: "(15) C2".into(),
+            printed: "(C3 + θ1f − θ10 − K/H1) e^{r1 tf} | …".into(),
+            corrected: "(θ1f + K/H1 − C3 cos(2π tf/T)) …".into(),
+            evidence: "closed form vs numeric: 1e-12 rad; printed: 0.02 rad".into(),
+        }],
+        consistency: vec![ConsistencyLine {
+            id: "closed_vs_numeric".into(),
+            description: "corrected closed form vs dopri on (14)".into(),
+            value: 1e-11,
+            limit: Some(1e-8),
+            ok: true,
+        }],
+        checks: vec![
+            CheckLine {
+                id: "dopri.kepler".into(),
+                description: "Kepler orbit after one period".into(),
+                status: CheckStatus::Pass,
+                value: 2e-11,
+                limit: 1e-8,
+            },
+            CheckLine {
+                id: "energy".into(),
+                description: "passive energy drift".into(),
+                status: CheckStatus::Fail,
+                value: 3e-3,
+                limit: 1e-6,
+            },
+        ],
+        figures: all_figures(),
+    }
+}

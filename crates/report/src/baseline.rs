@@ -43,7 +43,10 @@ impl Tol {
             return old.is_nan() && new.is_nan();
         }
         if old.is_infinite() || new.is_infinite() {
-            return old == new;
+            // Only the same infinity matches (the summary writes both as null anyway).
+            return old.is_infinite()
+                && new.is_infinite()
+                && old.is_sign_positive() == new.is_sign_positive();
         }
         (new - old).abs() <= self.abs + self.rel * old.abs().max(new.abs())
     }

@@ -1,0 +1,195 @@
+//! The content of `REPORT.md` and `index.html`: a plain struct the verify pipeline fills and
+//! the two writers ([`crate::markdown`], [`crate::html`]) render.
+
+use crate::figures::Figure;
+use crate::style::format_value;
+use crate::summary::{CheckRow, CheckStatus, ClaimRow};
+
+/// Everything the report shows.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ReportInput {
+    /// Report title, e.g. "fivelink: Arous & Boubaker (2014) verified".
+    pub title: String,
+    /// Paragraphs shown under the title (e.g. how it was produced, warnings).
+    pub notes: Vec<String>,
+    /// The case that was run, as key/value rows (case-file keys and their values).
+    pub case_summary: Vec<CaseEntry>,
+    /// One row per printed claim.
+    pub claims: Vec<ClaimLine>,
+    /// The errata: printed equations next to their corrections.
+    pub errata: Vec<Erratum>,
+    /// Cross-checks between independent computations (e.g. closed form vs numeric).
+    pub consistency: Vec<ConsistencyLine>,
+    /// The tool's own checks.
+    pub checks: Vec<CheckLine>,
+    /// The figures, in order (numbered 1, 2, … in the report).
+    pub figures: Vec<Figure>,
+}
+
+/// A key/value row of the case summary.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CaseEntry {
+    /// Case-file key, e.g. `gait.alpha`.
+    pub key: String,
+    /// Its value as text.
+    pub value: String,
+}
+
+impl CaseEntry {
+    /// A row.
+    pub fn new(key: impl Into<String>, value: impl Into<String>) -> CaseEntry {
+        CaseEntry {
+            key: key.into(),
+            value: value.into(),
+        }
+    }
+}
+
+/// A claim with its verdict and diagnosis.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ClaimLine {
+    /// Claim id.
+    pub id: String,
+    /// Equation number, e.g. `(3)`.
+    pub equation: String,
+    /// `holds` / `fails` (from the check, never typed in).
+    pub status: String,
+    /// Residual of the check.
+    pub residual: f64,
+    /// Readings under which it holds (`""` = the base reading).
+    pub holds_under: Vec<String>,
+    /// Why it fails / what it needs, in words (may be empty).
+    pub diagnosis: String,
+}
+
+impl ClaimLine {
+    /// A claim row of the summary with a diagnosis.
+    pub fn from_row(row: &ClaimRow, diagnosis: impl Into<String>) -> ClaimLine {
+        ClaimLine {
+            id: row.id.clone(),
+            equation: row.equation.clone(),
+            status: row.status.clone(),
+            residual: row.residual,
+            holds_under: row.holds_under.clone(),
+            diagnosis: diagnosis.into(),
+        }
+    }
+
+    /// The readings as text: "base reading" for `""`, "none of the readings" if empty.
+    pub fn holds_under_text(&self) -> String {
+        if self.holds_under.is_empty() {
+            return "none of the readings".to_string();
+        }
+        self.holds_under
+            .iter()
+            .map(|r| {
+                if r.is_empty() {
+                    "base reading".to_string()
+                } else {
+                    r.clone()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
+}
+
+/// One erratum: what the paper prints and what is right.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Erratum {
+    /// Equation number or name, e.g. `(15) C2`.
+    pub equation: String,
+    /// The printed formula (plain text or LaTeX).
+    pub printed: String,
+    /// The corrected formula.
+    pub corrected: String,
+    /// The evidence: which check shows it, with numbers.
+    pub evidence: String,
+}
+
+/// One consistency result.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ConsistencyLine {
+    /// Id, e.g. `closed_form_vs_numeric`.
+    pub id: String,
+    /// What is compared, in words.
+    pub description: String,
+    /// The measured difference.
+    pub value: f64,
+    /// The limit it is held to, if any.
+    pub limit: Option<f64>,
+    /// Whether it is consistent.
+    pub ok: bool,
+}
+
+/// One of the tool's own checks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckLine {
+    /// Check id.
+    pub id: String,
+    /// What it checks, in words (may be empty).
+    pub description: String,
+    /// Pass or fail.
+    pub status: CheckStatus,
+    /// Measured value.
+    pub value: f64,
+    /// Limit.
+    pub limit: f64,
+}
+
+impl CheckLine {
+    /// A check row of the summary with a description.
+    pub fn from_row(row: &CheckRow, description: impl Into<String>) -> CheckLine {
+        CheckLine {
+            id: row.id.clone(),
+            description: description.into(),
+            status: row.status,
+            value: row.value,
+            limit: row.limit,
+        }
+    }
+
+    /// "pass" / "fail".
+    pub fn status_text(&self) -> &'static str {
+        match self.status {
+            CheckStatus::Pass => "pass",
+            CheckStatus::Fail => "fail",
+        }
+    }
+}
+
+impl ReportInput {
+    /// One-sentence tally: claims holding/failing and checks passing/failing.
+    pub fn tally(&self) -> String {
+        let holds = self.claims.iter().filter(|c| c.status == "holds").count();
+        let fails = self.claims.iter().filter(|c| c.status == "fails").count();
+        let other = self.claims.len() - holds - fails;
+        let pass = self
+            .checks
+            .iter()
+            .filter(|c| c.status == CheckStatus::Pass)
+            .count();
+        let mut s = format!(
+            "{} printed claims checked: {holds} hold, {fails} fail",
+            self.claims.len()
+        );
+        if other > 0 {
+            s.push_str(&format!(", {other} other"));
+        }
+        s.push_str(&format!(
+            " under the paper's own reading; {} errata; own checks: {pass} of {} pass.",
+            self.errata.len(),
+            self.checks.len()
+        ));
+        s
+    }
+}
+
+/// A number for the report tables (3 significant digits, `n/a` for NaN).
+pub(crate) fn number(v: f64) -> String {
+    if v.is_nan() {
+        "n/a".to_string()
+    } else {
+        format_value(v)
+    }
+}

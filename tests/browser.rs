@@ -1,0 +1,153 @@
+//! The HTML report in a real browser: headless Chromium loads `index.html` from disk and the
+//! page's own script reports how many figures rendered with a non-zero bounding box.
+//!
+//! Needs `chromium` or `chromium-browser` on PATH (or `FIVELINK_CHROMIUM=/path/to/it`).
+//! Without one the test prints "skipped: chromium not installed" and passes — unless
+//! `FIVELINK_REQUIRE_BROWSER=1`, then it fails (CI sets it after installing Chromium).
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn find_chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("FIVELINK_CHROMIUM") {
+        let p = PathBuf::from(p);
+        return p.is_file().then_some(p);
+    }
+    let path = std::env::var_os("PATH")?;
+    for dir in std::env::split_paths(&path) {
+        for name in ["chromium", "chromium-browser"] {
+            let p = dir.join(name);
+            if p.is_file() {
+                return Some(p);
+            }
+        }
+    }
+    None
+}
+
+fn fresh_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("fivelink-browser-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+/// Runs Chromium headless on `page` and returns the DOM after load (`--dump-dom`).
+fn dump_dom(chromium: &Path, page: &Path, profile: &Path) -> String {
+    let url = format!("file://{}", page.display());
+    let out_path = profile.with_extension("dom.html");
+    let out = std::fs::File::create(&out_path).expect("dom file");
+    let mut child = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--disable-dev-shm-usage",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(&url)
+        .stdout(out)
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start chromium");
+    // A page of inline SVG loads in well under a second; 90 s covers a cold start on a
+    // loaded 2-core machine.
+    let deadline = Instant::now() + Duration::from_secs(90);
+    loop {
+        match child.try_wait().expect("wait for chromium") {
+            Some(_) => break,
+            None if Instant::now() > deadline => {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("chromium did not finish within 90 s on {url}");
+            }
+            None => std::thread::sleep(Duration::from_millis(100)),
+        }
+    }
+    std::fs::read_to_string(&out_path).expect("read dumped DOM")
+}
+
+/// The value of `attr="…"` on the `<body>` element of a dumped DOM.
+fn body_attr(dom: &str, attr: &str) -> Option<String> {
+    let start = dom.find("<body")?;
+    let tag = &dom[start..start + dom[start..].find('>')?];
+    let key = format!("{attr}=\"");
+    let i = tag.find(&key)? + key.len();
+    Some(tag[i..i + tag[i..].find('"')?].to_string())
+}
+
+#[test]
+fn every_figure_renders_in_headless_chromium() {
+    let Some(chromium) = find_chromium() else {
+        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
+            panic!(
+                "FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH \
+                 (install the Debian package `chromium`, or set FIVELINK_CHROMIUM)"
+            );
+        }
+        println!("skipped: chromium not installed");
+        return;
+    };
+    let dir = fresh_dir("report");
+    let input = support::report_input();
+    let mut files: Vec<(String, String)> = input
+        .figures
+        .iter()
+        .map(|f| (f.file_name.clone(), f.svg.clone()))
+        .collect();
+    files.push(("index.html".into(), report::html::render(&input)));
+    report::atomic::write_files(&dir, &files).expect("write report");
+
+    let profile = fresh_dir("profile");
+    let dom = dump_dom(&chromium, &dir.join("index.html"), &profile);
+    let total = input.figures.len().to_string();
+    let ok = body_attr(&dom, "data-figures-ok");
+    let seen_total = body_attr(&dom, "data-figures-total");
+    let errors = body_attr(&dom, "data-load-errors");
+    assert_eq!(
+        seen_total.as_deref(),
+        Some(total.as_str()),
+        "script did not run or saw another figure count; DOM starts {:?}",
+        &dom.chars().take(300).collect::<String>()
+    );
+    assert_eq!(
+        ok.as_deref(),
+        Some(total.as_str()),
+        "figures rendered: {ok:?} of {total}"
+    );
+    assert_eq!(errors.as_deref(), Some("0"), "load errors on the page");
+    assert_eq!(
+        dom.matches("data-rendered=\"true\"").count(),
+        input.figures.len()
+    );
+
+    // Negative control: a page with one empty SVG must report one figure short, so the
+    // count above really measures rendering.
+    let mut broken = input.clone();
+    broken.figures[0].svg =
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"504\" height=\"336\"></svg>".into();
+    let dir2 = fresh_dir("broken");
+    report::atomic::write_files(&dir2, &[("index.html", report::html::render(&broken))])
+        .expect("write broken report");
+    let profile2 = fresh_dir("profile2");
+    let dom = dump_dom(&chromium, &dir2.join("index.html"), &profile2);
+    let short = (input.figures.len() - 1).to_string();
+    assert_eq!(
+        body_attr(&dom, "data-figures-ok").as_deref(),
+        Some(short.as_str())
+    );
+
+    for d in [&dir, &profile, &dir2, &profile2] {
+        let _ = std::fs::remove_dir_all(d);
+        let _ = std::fs::remove_file(d.with_extension("dom.html"));
+    }
+}
