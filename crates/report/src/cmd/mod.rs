@@ -7,8 +7,10 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
+pub mod figure_data;
 pub mod model_cmd;
 pub mod ode_cmd;
+pub mod own_checks;
 pub mod reduce_cmd;
 pub mod simulate_cmd;
 pub mod sweep_cmd;
