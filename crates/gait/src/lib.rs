@@ -12,6 +12,7 @@ pub mod case;
 pub mod closed_form;
 pub mod crosscheck;
 pub mod error;
+pub mod linear;
 pub mod reduce;
 pub mod report;
 pub mod simulate;
@@ -19,6 +20,7 @@ pub mod simulate;
 pub use case::{Case, ControlParams, GaitParams, Projection, Reading, SolverParams, Warning};
 pub use closed_form::{ClosedForm, Coefficients, ReducedBvp, Regime};
 pub use error::{CaseError, GaitError, IllPosed};
+pub use linear::{Eigenvalue, closed_loop_eigenvalues, open_loop_eigenvalues};
 pub use reduce::{Assumptions, Reduced, desired, projection_weights, reduce};
 pub use report::{ReduceReport, reduce_report};
 pub use simulate::{
