@@ -243,31 +243,45 @@ pub fn energy_figure(
     }
     let (mut printed_t, mut printed) = (None, None);
     if let (Some(robot), Some(mut pm)) = (&robot, PrintedModel::new(ledger, case)) {
-        let f = |_t: f64, y: &State10, dy: &mut State10| {
-            let (q, dq) = split(y);
-            let p = &mut pm;
-            let m = p.mass_matrix(&q);
-            let rhs = -p.coriolis(&q, &dq) - p.gravity(&q);
-            let ddq = m.lu().solve(&rhs).unwrap_or(Vector5::repeat(f64::NAN));
-            dy.fixed_rows_mut::<5>(0).copy_from(&dq);
-            dy.fixed_rows_mut::<5>(5).copy_from(&ddq);
-        };
-        // The printed model may blow up; keep what was integrated before it did.
-        let sol = integrate(f, 0.0, &y0, 1.0, &opts.clone().max_steps(20_000));
-        if let Ok(sol) = sol {
-            let p = &mut pm;
-            let (tt, ee): (Vec<f64>, Vec<f64>) = t
-                .iter()
-                .map(|&ti| {
-                    let (q, dq) = split(&sol.eval(ti));
-                    let m = p.mass_matrix(&q);
-                    (ti, 0.5 * dq.dot(&(m * dq)) + robot.potential_energy(&q))
-                })
-                .filter(|(_, e)| e.is_finite())
-                .unzip();
-            printed_t = Some(tt);
-            printed = Some(ee);
+        // The printed model may blow up: integrate in short chunks and keep every chunk that
+        // was integrated before it did.
+        let (mut tt, mut ee) = (Vec::new(), Vec::new());
+        let mut y = y0;
+        let chunks = t.windows(2);
+        for w in chunks {
+            if tt.is_empty() {
+                let (q, dq) = split(&y);
+                tt.push(w[0]);
+                ee.push(0.5 * dq.dot(&(pm.mass_matrix(&q) * dq)) + robot.potential_energy(&q));
+            }
+            let f = |_t: f64, y: &State10, dy: &mut State10| {
+                let (q, dq) = split(y);
+                let m = pm.mass_matrix(&q);
+                let rhs = -pm.coriolis(&q, &dq) - pm.gravity(&q);
+                let ddq = m.lu().solve(&rhs).unwrap_or(Vector5::repeat(f64::NAN));
+                dy.fixed_rows_mut::<5>(0).copy_from(&dq);
+                dy.fixed_rows_mut::<5>(5).copy_from(&ddq);
+            };
+            let Ok(sol) = integrate(
+                f,
+                w[0],
+                &y,
+                w[1],
+                &opts.clone().dense(false).max_steps(2_000),
+            ) else {
+                break;
+            };
+            y = *sol.last().1;
+            let (q, dq) = split(&y);
+            let e = 0.5 * dq.dot(&(pm.mass_matrix(&q) * dq)) + robot.potential_energy(&q);
+            if !e.is_finite() {
+                break;
+            }
+            tt.push(w[1]);
+            ee.push(e);
         }
+        printed_t = Some(tt);
+        printed = Some(ee);
     }
     figures::energy_drift(&figures::EnergyInput {
         t,
