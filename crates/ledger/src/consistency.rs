@@ -11,7 +11,8 @@
 //! * `Jrc~dh_r/dth_c` — J = ∂h/∂θ for the printed h(θ) of (1) and J(θ) of (2).
 //! * `G_integrable` — ∂G_i/∂θ_j = ∂G_j/∂θ_i (G is a gradient), and `Gi~dV/dthi` against the
 //!   potential implied by the printed h-geometry (auxiliary `V_geom`).
-//! * `Mij=Mji` — symmetry of the printed M.
+//! * `Mij=Mji` — symmetry of the printed M; `M_printed_pd` — the paper's "symmetric positive
+//!   definite": smallest eigenvalue of the symmetric part of the printed (and corrected) M.
 //! * `eqK~d2/dt2(eqJ)` — (10)–(13) against the second time derivatives of (6)–(9), with θ1,d a
 //!   function of t: d²e/dt² = e_tt + 2e_tx ẋ + e_xx ẋ² + e_x ẍ, x = θ1,d.
 //! * `eq15~eq14`, `eq15_bc0`, `eq15_bcf`, `r1~eq14`, `r2~eq14` — the printed (15) with its
@@ -314,9 +315,77 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
     }
     out.extend(compare_pairs(&envs, pairs));
 
+    out.extend(positive_definite(claims, &envs));
     out.extend(second_derivatives(claims, &envs));
     out.extend(closed_form(ledger, &envs, false));
     out.extend(closed_form(ledger, &envs, true));
+    out
+}
+
+/// "M(θ) is the symmetric positive definite inertia matrix": the smallest eigenvalue of the
+/// symmetric part of the printed M (and of the corrected M) over the points, relative to the
+/// largest |M_ij|; the check holds if it is positive everywhere (residual = how far below
+/// zero it goes, 0 if it never does).
+fn positive_definite(claims: &[Claim], envs: &[Vec<f64>]) -> Vec<ConsistencyResult> {
+    let mut out = Vec::new();
+    for corrected in [false, true] {
+        let mut entries = Vec::new();
+        let mut any_corr = false;
+        for i in 1..=5 {
+            for j in 1..=5 {
+                let Some(q) = Registry::get().quantity(&format!("M{i}{j}")) else {
+                    return out;
+                };
+                let found = claims
+                    .iter()
+                    .find_map(|c| match (&c.printed, &c.corrected) {
+                        (Body::Entries(p), corr) if c.target.entries == [q] => {
+                            match (corrected, corr) {
+                                (true, Some(Body::Entries(k))) => {
+                                    any_corr = true;
+                                    k.first().cloned()
+                                }
+                                _ => p.first().cloned(),
+                            }
+                        }
+                        _ => None,
+                    });
+                let Some(e) = found else { return out };
+                entries.push(e);
+            }
+        }
+        if corrected && !any_corr {
+            continue;
+        }
+        let mut worst = f64::INFINITY;
+        let mut scale = 0.0f64;
+        for env in envs {
+            let m = nalgebra::DMatrix::from_fn(5, 5, |r, c| entries[5 * r + c].eval(env));
+            scale = scale.max(m.amax());
+            let sym = (&m + m.transpose()) * 0.5;
+            worst = worst.min(sym.symmetric_eigenvalues().min());
+        }
+        let residual = if worst > 0.0 {
+            0.0
+        } else {
+            (-worst / scale.max(TINY)).min(f64::MAX)
+        };
+        let status = if worst > 0.0 {
+            Status::Holds
+        } else {
+            Status::Fails
+        };
+        let suffix = if corrected { " (corrected)" } else { "" };
+        out.push(ConsistencyResult {
+            id: format!("M_printed_pd{suffix}"),
+            what: format!(
+                "symmetric part of the {} M positive definite at every point (smallest eigenvalue {worst:.3e})",
+                if corrected { "corrected" } else { "printed" }
+            ),
+            status,
+            residual,
+        });
+    }
     out
 }
 
