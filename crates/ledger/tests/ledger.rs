@@ -434,3 +434,65 @@ fn printed_theta1_is_eq15_evaluated_in_the_printed_chain() {
         approx::assert_relative_eq!(v, by_hand, max_relative = 1e-12);
     }
 }
+
+#[test]
+fn consistency_positive_definiteness_of_a_synthetic_mass_matrix() {
+    // diag(m1, …, m5) with zero off-diagonals is positive definite for positive masses; one
+    // negated diagonal entry makes it indefinite.
+    let matrix = |neg: bool| {
+        let mut s = String::new();
+        for i in 1..=5 {
+            for j in 1..=5 {
+                let e = if i != j {
+                    "0".to_string()
+                } else if neg && i == 3 {
+                    "-m3".into()
+                } else {
+                    format!("m{i}")
+                };
+                s.push_str(&scalar(&format!("M{i}{j}"), &format!("M{i}{j}"), &e));
+            }
+        }
+        s
+    };
+    assert_eq!(
+        status_of(&consistency(&matrix(false)), "M_printed_pd"),
+        Status::Holds
+    );
+    assert_eq!(
+        status_of(&consistency(&matrix(true)), "M_printed_pd"),
+        Status::Fails
+    );
+}
+
+/// One point where M11 = 10 and M34 carries rounding noise.
+struct ZeroEntry;
+
+impl TruthSource for ZeroEntry {
+    fn readings(&self) -> &[ReadingInfo] {
+        static R: std::sync::OnceLock<Vec<ReadingInfo>> = std::sync::OnceLock::new();
+        R.get_or_init(|| vec![ReadingInfo::from_label("")])
+    }
+    fn tables(&self, _reading: usize, _at: At) -> &[TruthTable] {
+        static T: std::sync::OnceLock<Vec<TruthTable>> = std::sync::OnceLock::new();
+        T.get_or_init(|| {
+            let reg = Registry::get();
+            let mut v = vec![0.0; reg.len()];
+            v[reg.quantity("M11").expect("M11")] = 10.0;
+            v[reg.quantity("M34").expect("M34")] = 1e-17;
+            vec![TruthTable {
+                values: v,
+                sample: "synthetic".into(),
+            }]
+        })
+    }
+}
+
+#[test]
+fn a_zero_entry_is_measured_against_its_matrix_not_its_rounding_noise() {
+    let l = Ledger::from_str(&scalar("Z", "M34", "0"), "z.toml").expect("parses");
+    let rep = l.check_with(&ZeroEntry);
+    // |0 − 1e-17| / max|M| = 1e-18.
+    assert_eq!(claim(&rep, "Z").status, Status::Holds);
+    approx::assert_relative_eq!(claim(&rep, "Z").residual, 1e-18, max_relative = 1e-12);
+}
