@@ -93,6 +93,33 @@ fn theta1_has_three_series_and_labelled_axes() {
 }
 
 #[test]
+fn theta1_far_off_printed_gets_its_own_panel() {
+    // A printed curve 30 rad away would flatten the others on one axis.
+    let mut input = support::theta1_input();
+    if let Some(p) = &mut input.printed {
+        p.iter_mut()
+            .zip(&input.t)
+            .for_each(|(v, t)| *v += 30.0 * t * t);
+    }
+    let fig = figures::theta1(&input).expect("fig 1");
+    check_common(&fig, STYLE.width, STYLE.height * 3 / 2);
+    assert_eq!(
+        texts_equal(&fig.svg, "(a) closed form and numeric integration"),
+        1
+    );
+    assert_eq!(
+        texts_equal(&fig.svg, "(b) with the printed (15), full range"),
+        1
+    );
+    // The near-by printed curve of the default input stays in one panel.
+    let fig = figures::theta1(&support::theta1_input()).expect("fig 1");
+    assert_eq!(
+        texts_equal(&fig.svg, "(a) closed form and numeric integration"),
+        0
+    );
+}
+
+#[test]
 fn theta1_without_printed_has_two_legend_entries() {
     let mut input = support::theta1_input();
     input.printed = None;
@@ -145,6 +172,15 @@ fn joints_has_six_panels() {
     }
     // x titles only under the bottom row.
     assert_eq!(texts_equal(&fig.svg, "time t (s)"), 3);
+    assert!(!fig.caption.contains("exact zeros"));
+
+    // A joint tracked exactly (error 0) is marked, not silently missing from panel (f).
+    let mut input = support::joints_input();
+    if let Some(cl) = &mut input.closed_loop {
+        cl[2] = input.desired[2].clone();
+    }
+    let fig = figures::joints(&input).expect("fig 3");
+    assert!(fig.caption.contains("(joints 3)"), "{}", fig.caption);
 }
 
 #[test]
@@ -157,6 +193,13 @@ fn constant_joint_axis_is_not_noise() {
     }
     let fig = figures::joints(&input).expect("fig 3");
     assert!(!fig.svg.contains("1.5707963"), "noise labelled");
+    // An exactly constant joint gets the 0.05 rad minimum span (ticks 1.56 and 1.58
+    // around π/2), not a ±10 % range (which would tick 1.5, 1.6, 1.7).
+    let mut exact = support::joints_input();
+    exact.closed_loop = None;
+    let fig = figures::joints(&exact).expect("fig 3");
+    assert_eq!(texts_equal(&fig.svg, "1.56"), 1, "θ3 axis ticks");
+    assert_eq!(texts_equal(&fig.svg, "1.58"), 1, "θ3 axis ticks");
     assert_eq!(texts_equal(&fig.svg, "(f) tracking error"), 0);
 }
 

@@ -220,7 +220,11 @@ impl Axis {
     /// Like [`Axis::linear_data`], but at least `min_span` wide (centred on the data), so a
     /// nearly constant series is not blown up into rounding noise.
     pub fn linear_data_min(lo: f64, hi: f64, title: &str, target: usize, min_span: f64) -> Axis {
-        let (lo, hi) = style::widen_range(lo, hi);
+        let (lo, hi) = if lo.is_finite() && hi.is_finite() {
+            (lo.min(hi), lo.max(hi))
+        } else {
+            style::widen_range(lo, hi)
+        };
         let (lo, hi) = if hi - lo < min_span {
             let c = 0.5 * (lo + hi);
             (c - 0.5 * min_span, c + 0.5 * min_span)

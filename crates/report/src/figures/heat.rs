@@ -225,9 +225,16 @@ pub fn asymmetry(input: &AsymmetryInput) -> Result<Figure, FigureError> {
                 false,
             )?;
         }
+        // The evaluation point goes into the heading if it fits; the caption always has it.
+        let long = format!("|{name}ᵢⱼ − {name}ⱼᵢ| at {}", input.at);
+        let heading = if canvas::text_w(&long, STYLE.label_px) <= full.width() - label_w {
+            long
+        } else {
+            format!("|{name}ᵢⱼ − {name}ⱼᵢ|")
+        };
         text(
             area,
-            &format!("|{name}ᵢⱼ − {name}ⱼᵢ| at {}", input.at),
+            &heading,
             (x0, grid_area.y0),
             STYLE.label_px,
             (HPos::Left, VPos::Top),

@@ -115,6 +115,19 @@ pub fn joints(input: &JointsInput) -> Result<Figure, FigureError> {
                         i as f64 / 5.0,
                     );
                     panel.series(area, &input.t, e, &st)?;
+                    // Exact zeros have no place on a log axis: markers just above the
+                    // bottom edge stand for them.
+                    let floor = 10f64.powf(panel.y.lo + 0.03 * (panel.y.hi - panel.y.lo));
+                    let zeros: Vec<f64> = e
+                        .iter()
+                        .map(|v| if *v == 0.0 { floor } else { f64::NAN })
+                        .collect();
+                    let zs = SeriesStyle::markers(PALETTE[i], joint_marker(i)).with_marker(
+                        joint_marker(i),
+                        12,
+                        i as f64 / 5.0,
+                    );
+                    panel.series(area, &input.t, &zeros, &zs)?;
                 }
                 panel.title(area, &format!("({label}) tracking error"))?;
             }
@@ -133,6 +146,20 @@ pub fn joints(input: &JointsInput) -> Result<Figure, FigureError> {
             ", closed-loop θ under the computed torque (17) (dashed); the dashed curves should lie on the solid ones, panel (f) gives the tracking error (max {} rad)",
             format_value(worst)
         ));
+        let exact: Vec<String> = (0..5)
+            .filter(|&i| {
+                errors
+                    .as_ref()
+                    .is_some_and(|e| e[i].iter().any(|v| *v == 0.0))
+            })
+            .map(|i| (i + 1).to_string())
+            .collect();
+        if !exact.is_empty() {
+            caption.push_str(&format!(
+                "; exact zeros of the error (joints {}) are drawn as markers on the bottom edge",
+                exact.join(", ")
+            ));
+        }
     }
     caption.push('.');
     Ok(Figure {

@@ -56,7 +56,20 @@ pub fn theta1(input: &Theta1Input) -> Result<Figure, FigureError> {
         figure: FIG1.to_string(),
     })?;
     let (tlo, thi) = canvas::finite_range([input.t.as_slice()]).unwrap_or((0.0, 1.0));
-    let size = (STYLE.width, STYLE.height);
+    // If the printed curve leaves the range of the other two by more than their own span,
+    // one shared axis would flatten them: then panel (a) zooms on closed form and numeric,
+    // panel (b) shows all three.
+    let (clo, chi) = canvas::finite_range([input.closed_form.as_slice(), input.numeric.as_slice()])
+        .unwrap_or((ylo, yhi));
+    let span = (chi - clo)
+        .max(1e-3 * clo.abs().max(chi.abs()))
+        .max(f64::MIN_POSITIVE);
+    let split = input.printed.is_some() && (ylo < clo - span || yhi > chi + span);
+    let size = if split {
+        (STYLE.width, STYLE.height * 3 / 2)
+    } else {
+        (STYLE.width, STYLE.height)
+    };
 
     let mut legend = vec![
         LegendEntry::new("closed form", closed_style()),
@@ -69,14 +82,54 @@ pub fn theta1(input: &Theta1Input) -> Result<Figure, FigureError> {
         let full = canvas::full(size);
         let (strip, rest) = full.split_top(legend_height(full.width(), &legend));
         let x = Axis::linear(tlo, thi, "time t (s)", 6);
-        let y = Axis::linear_data(ylo, yhi, "θ₁ (rad)", 6);
-        let panel = Panel::new(rest, x, y, Decor::default());
-        panel.draw_axes(area)?;
-        panel.series(area, &input.t, &input.closed_form, &closed_style())?;
-        if let Some(p) = &input.printed {
-            panel.series(area, &input.t, p, &printed_style())?;
+        if split {
+            let cells = rest.grid(2, 1, 0, canvas::u(2));
+            let top_decor = Decor {
+                x_labels: false,
+                x_title: false,
+                title: true,
+                ..Decor::default()
+            };
+            let bottom_decor = Decor {
+                title: true,
+                ..Decor::default()
+            };
+            let mut top = Panel::new(
+                cells[0],
+                x.clone(),
+                Axis::linear_data(clo, chi, "θ₁ (rad)", 5),
+                top_decor,
+            );
+            let mut bottom = Panel::new(
+                cells[1],
+                x,
+                Axis::linear_data(ylo, yhi, "θ₁ (rad)", 5),
+                bottom_decor,
+            );
+            let left = top.plot.x0.max(bottom.plot.x0);
+            top.align_left(left);
+            bottom.align_left(left);
+            top.draw_axes(area)?;
+            top.series(area, &input.t, &input.closed_form, &closed_style())?;
+            top.series(area, &input.t, &input.numeric, &numeric_style())?;
+            top.title(area, "(a) closed form and numeric integration")?;
+            bottom.draw_axes(area)?;
+            bottom.series(area, &input.t, &input.closed_form, &closed_style())?;
+            if let Some(p) = &input.printed {
+                bottom.series(area, &input.t, p, &printed_style())?;
+            }
+            bottom.series(area, &input.t, &input.numeric, &numeric_style())?;
+            bottom.title(area, "(b) with the printed (15), full range")?;
+        } else {
+            let y = Axis::linear_data(ylo, yhi, "θ₁ (rad)", 6);
+            let panel = Panel::new(rest, x, y, Decor::default());
+            panel.draw_axes(area)?;
+            panel.series(area, &input.t, &input.closed_form, &closed_style())?;
+            if let Some(p) = &input.printed {
+                panel.series(area, &input.t, p, &printed_style())?;
+            }
+            panel.series(area, &input.t, &input.numeric, &numeric_style())?;
         }
-        panel.series(area, &input.t, &input.numeric, &numeric_style())?;
         draw_legend(area, strip, &legend)
     })?;
 
@@ -90,6 +143,11 @@ pub fn theta1(input: &Theta1Input) -> Result<Figure, FigureError> {
     );
     if input.printed.is_some() {
         caption.push_str(" and the paper's printed (15) (dashed)");
+    }
+    if split {
+        caption.push_str(
+            "; the printed curve leaves the range of the others, so (a) shows closed form and numeric alone and (b) all three",
+        );
     }
     caption.push_str("; the circles should sit on the solid line");
     if let Some(d) = numeric_gap {
