@@ -1,1 +1,328 @@
-//! End-to-end tests of the fivelink CLI.
+//! End-to-end tests of the `fivelink` binary: every subcommand's JSON contract (DESIGN.md),
+//! bad input (one line naming the key or argument, exit code 2), and the verify report.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn fivelink(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fivelink"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the fivelink binary runs")
+}
+
+/// A fresh empty directory under the target directory's temp area.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("fivelink-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn json(out: &Output) -> Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+/// Asserts exit code 2 and a single stderr line that mentions `needle`.
+fn assert_input_error(out: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "one line expected, got: {err}"
+    );
+    assert!(err.contains(needle), "'{needle}' not in: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    match v {
+        Value::Number(n) => vec![n.as_f64().unwrap()],
+        Value::Array(a) => a.iter().flat_map(numbers).collect(),
+        _ => panic!("not numeric: {v}"),
+    }
+}
+
+#[test]
+fn model_json_has_the_design_keys_and_a_symmetric_inertia_matrix() {
+    let dir = scratch("model");
+    for conv in ["printed", "hanging"] {
+        let v = json(&fivelink(
+            &[
+                "model",
+                "--convention",
+                conv,
+                "--theta",
+                "1.4,1.5,1.6,1.2,0.9",
+                "--dtheta",
+                "0.3,-0.2,0.1,0.5,-0.4",
+                "--json",
+            ],
+            &dir,
+        ));
+        for key in ["M", "H", "G", "D", "kinetic", "potential", "foot"] {
+            assert!(v.get(key).is_some(), "{conv}: missing {key}");
+        }
+        let m = numbers(&v["M"]);
+        assert_eq!(m.len(), 25);
+        for i in 0..5 {
+            for j in 0..5 {
+                // The closed form writes M_ij and M_ji from the same coefficient: equal bits.
+                assert!(
+                    (m[5 * i + j] - m[5 * j + i]).abs() <= 1e-15 * m[5 * i + j].abs(),
+                    "{conv} M{i}{j}"
+                );
+            }
+        }
+        assert_eq!(numbers(&v["D"]).len(), 25);
+        assert_eq!(numbers(&v["foot"]).len(), 2);
+        // T = ½ θ̇ᵀ M θ̇ from the printed M and θ̇: the two outputs agree to rounding.
+        let dq = [0.3, -0.2, 0.1, 0.5, -0.4];
+        let t: f64 = (0..5)
+            .map(|i| {
+                (0..5)
+                    .map(|j| 0.5 * dq[i] * m[5 * i + j] * dq[j])
+                    .sum::<f64>()
+            })
+            .sum();
+        assert!(
+            (t - v["kinetic"].as_f64().unwrap()).abs() <= 1e-12 * t.abs(),
+            "{conv}"
+        );
+    }
+}
+
+#[test]
+fn model_rejects_a_malformed_theta_list_naming_the_argument() {
+    let dir = scratch("theta");
+    assert_input_error(&fivelink(&["model", "--theta", "1,2,3"], &dir), "--theta");
+    assert_input_error(
+        &fivelink(&["model", "--theta", "1,2,x,4,5"], &dir),
+        "--theta",
+    );
+    assert_input_error(
+        &fivelink(&["model", "--dtheta", "1,2,3,4,nan"], &dir),
+        "--dtheta",
+    );
+    assert_input_error(
+        &fivelink(&["model", "--convention", "upside-down"], &dir),
+        "--convention",
+    );
+}
+
+#[test]
+fn bad_case_files_name_the_key_and_exit_2() {
+    let dir = scratch("case");
+    let cases = [
+        (
+            "unknown.toml",
+            "[robot]\nmasss = [1, 2, 3, 4, 5]\n",
+            "masss",
+        ),
+        (
+            "length.toml",
+            "[robot]\nmass = [1, 2, 3, 4]\n",
+            "robot.mass",
+        ),
+        (
+            "negative.toml",
+            "[robot]\nmass = [3.255, -7.0, 24.85, 7.0, 3.255]\n",
+            "robot.mass",
+        ),
+        ("period.toml", "[gait]\nperiod = -1.0\n", "gait.period"),
+        ("interval.toml", "[gait]\nt0 = 1.0\ntf = 0.5\n", "gait.t"),
+        ("table.toml", "[robots]\nmass = 1\n", "robots"),
+        ("syntax.toml", "[gait\nperiod = 1\n", "syntax.toml"),
+    ];
+    for (name, text, needle) in cases {
+        std::fs::write(dir.join(name), text).unwrap();
+        assert_input_error(&fivelink(&["reduce", "--case", name], &dir), needle);
+    }
+    assert_input_error(
+        &fivelink(&["reduce", "--case", "missing.toml"], &dir),
+        "missing.toml",
+    );
+}
+
+#[test]
+fn centre_of_mass_outside_its_link_is_a_warning_not_an_error() {
+    let dir = scratch("warning");
+    // Table 1 itself has the torso's k3 = 1.53 m > l3 = 0.299 m.
+    let out = fivelink(&["reduce", "--json"], &dir);
+    assert!(out.status.success());
+    std::fs::write(
+        dir.join("k.toml"),
+        "[robot]\ncom = [0.5, 0.366, 0.2, 0.366, 0.164]\n",
+    )
+    .unwrap();
+    let out = fivelink(&["reduce", "--case", "k.toml", "--json"], &dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("warning"));
+}
+
+#[test]
+fn reduce_json_has_the_design_keys_and_meets_the_boundary_conditions() {
+    let dir = scratch("reduce");
+    std::fs::write(
+        dir.join("c.toml"),
+        "[gait]\ntheta10 = 1.3\ntheta1f = 1.8\nt0 = 0.1\ntf = 0.9\n",
+    )
+    .unwrap();
+    let v = json(&fivelink(&["reduce", "--case", "c.toml", "--json"], &dir));
+    for key in [
+        "M1",
+        "H1",
+        "K",
+        "F",
+        "M2",
+        "regime",
+        "r",
+        "C1",
+        "C2",
+        "C3",
+        "theta1",
+        "ode_max_deviation",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    let samples = v["theta1"].as_array().unwrap();
+    assert_eq!(samples.len(), 11);
+    let first = numbers(&samples[0]);
+    let last = numbers(&samples[10]);
+    // Boundary-anchored closed form: θ1(t0) and θ1(tf) are met to rounding.
+    assert!((first[0] - 0.1).abs() < 1e-15 && (first[1] - 1.3).abs() < 1e-12);
+    assert!((last[0] - 0.9).abs() < 1e-15 && (last[1] - 1.8).abs() < 1e-12);
+    // Integrating (14) at rtol = atol = 1e-11 reproduces the closed form to ~1e-11.
+    assert!(v["ode_max_deviation"].as_f64().unwrap() < 1e-9);
+}
+
+#[test]
+fn simulate_json_and_csv() {
+    let dir = scratch("simulate");
+    let v = json(&fivelink(&["simulate", "--json", "--csv", "run.csv"], &dir));
+    for key in [
+        "max_abs_u",
+        "max_tracking_error",
+        "energy_balance_error",
+        "nfev",
+        "naccept",
+        "nreject",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(numbers(&v["max_abs_u"]).len(), 5);
+    let csv = std::fs::read_to_string(dir.join("run.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("t,theta1,"), "{header}");
+    assert_eq!(header.split(',').count(), 16);
+    assert!(csv.lines().count() > 10);
+}
+
+#[test]
+fn ode_reproduces_hairers_published_arenstorf_run() {
+    // Hairer's dopri5 driver on the Arenstorf orbit, rtol = atol = 1e-7, h0 = 1e-4 (from the
+    // output printed with dopri5.f's driver): NFCN 1430, NSTEP 238, NACCPT 217, NREJCT 21.
+    let dir = scratch("ode");
+    let v = json(&fivelink(
+        &[
+            "ode",
+            "arenstorf",
+            "--rtol",
+            "1e-7",
+            "--atol",
+            "1e-7",
+            "--h0",
+            "1e-4",
+            "--json",
+        ],
+        &dir,
+    ));
+    assert_eq!(v["nfev"], 1430);
+    assert_eq!(v["nstep"], 238);
+    assert_eq!(v["naccept"], 217);
+    assert_eq!(v["nreject"], 21);
+    let y = numbers(&v["y"]);
+    let published = [
+        0.9940021704030663,
+        9.040891036151961e-6,
+        1.459758305600828e-3,
+        -2.001245515834718,
+    ];
+    for (a, b) in y.iter().zip(published) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+    assert_input_error(&fivelink(&["ode", "lorenz"], &dir), "lorenz");
+    assert_input_error(&fivelink(&["ode", "vdp", "--rtol", "-1"], &dir), "tol");
+}
+
+#[test]
+fn verify_writes_a_deterministic_summary_and_well_formed_figures() {
+    let dir = scratch("verify");
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let derivations = repo.join("derivations/arous-boubaker-2014");
+    let d = derivations.to_str().unwrap();
+    let run = |out: &str| {
+        let o = fivelink(&["verify", "--out", out, "--derivations", d], &dir);
+        assert!(
+            o.status.code() == Some(0),
+            "stderr: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        std::fs::read(dir.join(out).join("summary.json")).unwrap()
+    };
+    let a = run("a");
+    let b = run("b");
+    assert!(a == b, "two runs must give the same bytes");
+    let v: Value = serde_json::from_slice(&a).unwrap();
+    let claims = v["claims"].as_array().unwrap();
+    assert!(claims.len() > 50);
+    for c in claims {
+        for key in ["id", "equation", "status", "residual", "holds_under"] {
+            assert!(c.get(key).is_some(), "claim without {key}: {c}");
+        }
+        assert!(c["status"] == "holds" || c["status"] == "fails");
+    }
+    for c in v["checks"].as_array().unwrap() {
+        for key in ["id", "status", "value", "limit"] {
+            assert!(c.get(key).is_some(), "check without {key}: {c}");
+        }
+    }
+    let mut svgs = 0;
+    for entry in std::fs::read_dir(dir.join("a")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "svg") {
+            let text = std::fs::read_to_string(&path).unwrap();
+            usvg::Tree::from_str(&text, &usvg::Options::default())
+                .unwrap_or_else(|e| panic!("{}: not well-formed SVG: {e}", path.display()));
+            svgs += 1;
+        }
+    }
+    assert!(svgs >= 7, "{svgs} figures");
+}
+
+#[test]
+fn verify_rejects_an_unwritable_output_directory() {
+    let dir = scratch("unwritable");
+    std::fs::write(dir.join("file"), "x").unwrap();
+    let out = fivelink(&["verify", "--out", "file/sub"], &dir);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--out"));
+}

@@ -11,13 +11,13 @@ pub struct OdeArgs {
     /// Problem: arenstorf | vdp | cosine-decay | harmonic | kepler.
     pub problem: String,
     /// Relative tolerance.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pub rtol: f64,
     /// Absolute tolerance.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
     pub atol: f64,
     /// Initial step (default: Hairer's heuristic).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub h0: Option<f64>,
     /// Final time (default: the problem's own).
     #[arg(long, allow_hyphen_values = true)]

@@ -99,7 +99,9 @@ pub fn model_checks(case: &Case, convention: Convention) -> Vec<CheckRow> {
     vec![
         // Closed form and AD evaluate the same sums in different orders: a few ulps.
         row(format!("model.{name}.closed_form_vs_ad"), ad, 1e-12),
-        row(format!("model.{name}.mass_symmetric"), sym, 0.0),
+        // M_ij and M_ji come from one coefficient but possibly different rounding of the
+        // cosine argument (θi − θj vs θj − θi): a few ulps.
+        row(format!("model.{name}.mass_symmetric"), sym, 1e-15),
         row(
             format!("model.{name}.mass_not_positive_definite"),
             not_pd as f64,
