@@ -145,6 +145,7 @@ pub enum LedgerError {
 }
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct RawFile {
     #[allow(dead_code)]
     paper: Option<String>,
@@ -366,6 +367,12 @@ pub struct Loaded {
 
 /// Parses one claims file's text (`file` is used in messages only).
 pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
+    let mut l = parse_file(text, file)?;
+    check_references(&mut l);
+    Ok(l)
+}
+
+fn parse_file(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
     let raw: RawFile = toml::from_str(text).map_err(|e| LedgerError::Toml {
         file: file.display().to_string(),
         message: e.to_string(),
@@ -421,6 +428,26 @@ pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
     Ok(out)
 }
 
+/// Moves claims whose `torque_from` names no loaded claim into the errors.
+fn check_references(l: &mut Loaded) {
+    let ids: Vec<String> = l.claims.iter().map(|c| c.id.clone()).collect();
+    let (ok, bad): (Vec<Claim>, Vec<Claim>) = std::mem::take(&mut l.claims)
+        .into_iter()
+        .partition(|c| c.torque_from.as_ref().is_none_or(|t| ids.contains(t)));
+    l.claims = ok;
+    for c in bad {
+        l.errors.push(ClaimError {
+            file: c.file.display().to_string(),
+            line: c.line,
+            id: c.id.clone(),
+            message: format!(
+                "torque_from: no claim `{}`",
+                c.torque_from.unwrap_or_default()
+            ),
+        });
+    }
+}
+
 /// Reads every `*.toml` file of `dir` (sorted by name).
 pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
     let io = |source| LedgerError::Io {
@@ -444,7 +471,7 @@ pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
             path: f.display().to_string(),
             source,
         })?;
-        let l = parse_str(&text, &f)?;
+        let l = parse_file(&text, &f)?;
         for c in l.claims {
             if all.claims.iter().any(|o| o.id == c.id) {
                 all.errors.push(ClaimError {
@@ -460,5 +487,6 @@ pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
         all.auxiliary.extend(l.auxiliary);
         all.errors.extend(l.errors);
     }
+    check_references(&mut all);
     Ok(all)
 }

@@ -496,3 +496,15 @@ fn a_zero_entry_is_measured_against_its_matrix_not_its_rounding_noise() {
     assert_eq!(claim(&rep, "Z").status, Status::Holds);
     approx::assert_relative_eq!(claim(&rep, "Z").residual, 1e-18, max_relative = 1e-12);
 }
+
+#[test]
+fn a_dangling_torque_reference_and_an_unknown_table_are_errors() {
+    let text = "[[claim]]\nid = \"c\"\nequation = \"16\"\ntarget = \"ddth_cl17\"\ntorque_from = \"nope\"\nprinted = [\"0\", \"0\", \"0\", \"0\", \"0\"]\n";
+    let l = Ledger::from_str(text, "r.toml").expect("valid TOML");
+    assert_eq!(l.claims().len(), 0);
+    assert_eq!(l.errors().len(), 1);
+    assert_eq!((l.errors()[0].id.as_str(), l.errors()[0].line), ("c", 1));
+    assert!(l.errors()[0].message.contains("no claim `nope`"));
+    // A misspelt array name is not silently ignored.
+    assert!(Ledger::from_str("[[claims]]\nid = \"x\"\n", "r.toml").is_err());
+}
