@@ -9,3 +9,4 @@ pub mod html;
 pub mod markdown;
 pub mod style;
 pub mod summary;
+pub mod sweep;
