@@ -75,10 +75,15 @@ impl ClaimLine {
         }
     }
 
-    /// The readings as text: "base reading" for `""`, "none of the readings" if empty.
+    /// The readings as text: "base reading" for `""`; an empty list reads "base reading"
+    /// for a claim that holds and "no reading" for one that fails.
     pub fn holds_under_text(&self) -> String {
         if self.holds_under.is_empty() {
-            return "none of the readings".to_string();
+            return if self.status == "holds" {
+                "base reading".to_string()
+            } else {
+                "no reading".to_string()
+            };
         }
         self.holds_under
             .iter()
@@ -176,9 +181,12 @@ impl ReportInput {
         if other > 0 {
             s.push_str(&format!(", {other} other"));
         }
+        let errata = match self.errata.len() {
+            1 => "1 erratum".to_string(),
+            n => format!("{n} errata"),
+        };
         s.push_str(&format!(
-            " under the paper's own reading; {} errata; own checks: {pass} of {} pass.",
-            self.errata.len(),
+            " under the paper's own reading; {errata}; own checks: {pass} of {} pass.",
             self.checks.len()
         ));
         s

@@ -45,7 +45,8 @@ code { font: .88rem/1.4 ui-monospace, "DejaVu Sans Mono", "Liberation Mono", mon
 .badge.ok { color: var(--pass); border-color: var(--pass); }
 .badge.bad { color: var(--fail); border-color: var(--fail); }
 figure.fig { margin: 1.2rem 0 2rem; }
-figure.fig svg { display: block; max-width: 100%; height: auto; border: 1px solid #eee; }
+figure.fig svg { display: block; width: 100%; max-width: 720px; height: auto; border: 1px solid #eee; }
+figure.fig svg[width="1008"] { max-width: 1050px; }
 figcaption { color: var(--muted); margin-top: .4rem; max-width: 60rem; }
 figcaption b { color: var(--ink); }
 "#;
