@@ -50,13 +50,19 @@ fn m_eq_inverse(robot: &Robot) -> Result<Matrix5, GaitError> {
 pub fn state_matrix(robot: &Robot) -> Result<Matrix10, GaitError> {
     let p = robot.gravity_jacobian(&theta_eq());
     let z = Matrix5::zeros();
-    Ok(blocks(&z, &Matrix5::identity(), &(-m_eq_inverse(robot)? * p), &z))
+    Ok(blocks(
+        &z,
+        &Matrix5::identity(),
+        &(-m_eq_inverse(robot)? * p),
+        &z,
+    ))
 }
 
 /// B of (4) (its lower block M(θeq)⁻¹ D_true; the upper block is zero), as a 10×5 matrix.
 pub fn input_matrix(robot: &Robot) -> Result<SMatrix<f64, 10, 5>, GaitError> {
     let mut b = SMatrix::<f64, 10, 5>::zeros();
-    b.fixed_view_mut::<5, 5>(5, 0).copy_from(&(m_eq_inverse(robot)? * robot.torque_map()));
+    b.fixed_view_mut::<5, 5>(5, 0)
+        .copy_from(&(m_eq_inverse(robot)? * robot.torque_map()));
     Ok(b)
 }
 
@@ -69,8 +75,10 @@ pub fn closed_loop_matrix(robot: &Robot, control: &ControlParams) -> Result<Matr
     let kv = Matrix5::from_diagonal(&control.kv.into());
     let d_inv = robot.torque_map_inverse();
     let mut k = SMatrix::<f64, 5, 10>::zeros();
-    k.fixed_view_mut::<5, 5>(0, 0).copy_from(&(d_inv * (p - m * kp)));
-    k.fixed_view_mut::<5, 5>(0, 5).copy_from(&(d_inv * (-m * kv)));
+    k.fixed_view_mut::<5, 5>(0, 0)
+        .copy_from(&(d_inv * (p - m * kp)));
+    k.fixed_view_mut::<5, 5>(0, 5)
+        .copy_from(&(d_inv * (-m * kv)));
     Ok(state_matrix(robot)? + input_matrix(robot)? * k)
 }
 
@@ -79,7 +87,10 @@ pub fn closed_loop_matrix(robot: &Robot, control: &ControlParams) -> Result<Matr
 pub fn eigenvalues(a: &Matrix10) -> Result<Vec<Eigenvalue>, GaitError> {
     let m = Mat::<f64>::from_fn(10, 10, |i, j| a[(i, j)]);
     let ev = m.eigenvalues().map_err(|_| GaitError::Eigen)?;
-    let mut out: Vec<Eigenvalue> = ev.iter().map(|z| Eigenvalue { re: z.re, im: z.im }).collect();
+    let mut out: Vec<Eigenvalue> = ev
+        .iter()
+        .map(|z| Eigenvalue { re: z.re, im: z.im })
+        .collect();
     out.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
     Ok(out)
 }

@@ -1,4 +1,8 @@
 //! The case file: defaults, every error naming its key, sweeps through `Case::set`, readings.
+#![allow(
+    clippy::float_cmp,
+    reason = "a parsed or copied value must equal its decimal literal exactly: no arithmetic happens"
+)]
 
 use gait::{Case, CaseError, Projection, Reading};
 use model::Convention;
@@ -34,14 +38,19 @@ atol = 1e-10
 "#;
 
 fn err(text: &str) -> String {
-    Case::from_toml_str(text).expect_err("should be rejected").to_string()
+    Case::from_toml_str(text)
+        .expect_err("should be rejected")
+        .to_string()
 }
 
 #[test]
 fn empty_file_and_design_example_are_the_default_case() {
     let (empty, warnings) = Case::from_toml_str("").unwrap();
     assert_eq!(empty, Case::default());
-    assert_eq!(Case::from_toml_str(DESIGN_EXAMPLE).unwrap().0, Case::default());
+    assert_eq!(
+        Case::from_toml_str(DESIGN_EXAMPLE).unwrap().0,
+        Case::default()
+    );
     // Table 1's torso CoM (k3 = 1.53 m > l3 = 0.299 m) is a warning, not an error.
     assert_eq!(warnings.len(), 1);
     assert_eq!(warnings[0].key, "robot.com[2]");
@@ -55,7 +64,12 @@ fn defaults_are_table1_and_the_design_gait() {
     assert_eq!(c.reading(), Reading::base());
     let g = c.gait;
     let close = |a: f64, b: f64| (a - b).abs() < 1e-15;
-    assert!(close(g.period, 1.0) && close(g.alpha, 0.3) && close(g.theta10, 1.4) && close(g.theta1f, 1.75));
+    assert!(
+        close(g.period, 1.0)
+            && close(g.alpha, 0.3)
+            && close(g.theta10, 1.4)
+            && close(g.theta1f, 1.75)
+    );
     assert!(close(g.t0, 0.0) && close(g.tf, 1.0) && close(g.swing_sign, -1.0));
     assert_eq!(c.control.kp, [100.0; 5]);
     assert_eq!(c.control.kv, [20.0; 5]);
@@ -64,7 +78,8 @@ fn defaults_are_table1_and_the_design_gait() {
 
 #[test]
 fn gains_take_a_scalar_or_five_values_and_integers_are_numbers() {
-    let (c, _) = Case::from_toml_str("[control]\nkp = [1, 2, 3, 4, 5]\nkv = 7\n[gait]\nperiod = 2").unwrap();
+    let (c, _) =
+        Case::from_toml_str("[control]\nkp = [1, 2, 3, 4, 5]\nkv = 7\n[gait]\nperiod = 2").unwrap();
     assert_eq!(c.control.kp, [1.0, 2.0, 3.0, 4.0, 5.0]);
     assert_eq!(c.control.kv, [7.0; 5]);
     assert!((c.gait.period - 2.0).abs() < 1e-15);
@@ -74,27 +89,78 @@ fn gains_take_a_scalar_or_five_values_and_integers_are_numbers() {
 fn readings_are_read_from_the_file() {
     let text = "[robot]\nconvention = \"hanging\"\n[gait]\nswing_sign = 1\nprojection = \"ankle\"";
     let (c, _) = Case::from_toml_str(text).unwrap();
-    assert_eq!(c.reading().label(), "robot.convention=hanging,gait.swing_sign=1,gait.projection=ankle");
+    assert_eq!(
+        c.reading().label(),
+        "robot.convention=hanging,gait.swing_sign=1,gait.projection=ankle"
+    );
 }
 
 #[test]
 fn errors_name_the_key_and_what_was_expected() {
-    assert_eq!(err("[gait]\nperiod = -1"), "gait.period: expected a positive finite number, got -1");
-    assert_eq!(err("[gait]\nperiod = 0"), "gait.period: expected a positive finite number, got 0");
-    assert_eq!(err("[robot]\nmass = [1, 2, 3, 4]"), "robot.mass: expected 5 values, got 4");
-    assert_eq!(err("[gait]\ntf = 0"), "gait.tf: expected a number greater than gait.t0 = 0, got 0");
-    assert_eq!(err("[gait]\nt0 = 2\ntf = 1"), "gait.tf: expected a number greater than gait.t0 = 2, got 1");
-    assert_eq!(err("[gait]\nalpha = nan"), "gait.alpha: expected a finite number, got NaN");
-    assert_eq!(err("[gait]\ntheta10 = inf"), "gait.theta10: expected a finite number, got inf");
-    assert_eq!(err("[gait]\nswing_sign = 0.5"), "gait.swing_sign: expected -1 or 1, got 0.5");
-    assert_eq!(err("[gait]\nperiod = \"1\""), "gait.period: expected a number, got the string \"1\"");
-    assert_eq!(err("[robot]\nconvention = \"upside\""), "robot.convention: expected \"printed\" or \"hanging\", got \"upside\"");
-    assert_eq!(err("[gait]\nprojection = \"cols\""), "gait.projection: expected \"rows\" or \"ankle\", got \"cols\"");
-    assert_eq!(err("[control]\nkp = [1, 2]"), "control.kp: expected 5 values, got 2");
-    assert_eq!(err("[control]\nkv = [1, 2, -3, 4, 5]"), "control.kv[2]: expected a positive finite number, got -3");
-    assert_eq!(err("[control]\nkp = true"), "control.kp: expected a number or an array of 5 numbers, got the boolean true");
-    assert_eq!(err("[robot]\nmass = [1, 2, \"x\", 4, 5]"), "robot.mass[2]: expected a number, got the string \"x\"");
-    assert_eq!(err("[solver]\nrtol = 0"), "solver.rtol: expected a number in (0, 1), got 0");
+    assert_eq!(
+        err("[gait]\nperiod = -1"),
+        "gait.period: expected a positive finite number, got -1"
+    );
+    assert_eq!(
+        err("[gait]\nperiod = 0"),
+        "gait.period: expected a positive finite number, got 0"
+    );
+    assert_eq!(
+        err("[robot]\nmass = [1, 2, 3, 4]"),
+        "robot.mass: expected 5 values, got 4"
+    );
+    assert_eq!(
+        err("[gait]\ntf = 0"),
+        "gait.tf: expected a number greater than gait.t0 = 0, got 0"
+    );
+    assert_eq!(
+        err("[gait]\nt0 = 2\ntf = 1"),
+        "gait.tf: expected a number greater than gait.t0 = 2, got 1"
+    );
+    assert_eq!(
+        err("[gait]\nalpha = nan"),
+        "gait.alpha: expected a finite number, got NaN"
+    );
+    assert_eq!(
+        err("[gait]\ntheta10 = inf"),
+        "gait.theta10: expected a finite number, got inf"
+    );
+    assert_eq!(
+        err("[gait]\nswing_sign = 0.5"),
+        "gait.swing_sign: expected -1 or 1, got 0.5"
+    );
+    assert_eq!(
+        err("[gait]\nperiod = \"1\""),
+        "gait.period: expected a number, got the string \"1\""
+    );
+    assert_eq!(
+        err("[robot]\nconvention = \"upside\""),
+        "robot.convention: expected \"printed\" or \"hanging\", got \"upside\""
+    );
+    assert_eq!(
+        err("[gait]\nprojection = \"cols\""),
+        "gait.projection: expected \"rows\" or \"ankle\", got \"cols\""
+    );
+    assert_eq!(
+        err("[control]\nkp = [1, 2]"),
+        "control.kp: expected 5 values, got 2"
+    );
+    assert_eq!(
+        err("[control]\nkv = [1, 2, -3, 4, 5]"),
+        "control.kv[2]: expected a positive finite number, got -3"
+    );
+    assert_eq!(
+        err("[control]\nkp = true"),
+        "control.kp: expected a number or an array of 5 numbers, got the boolean true"
+    );
+    assert_eq!(
+        err("[robot]\nmass = [1, 2, \"x\", 4, 5]"),
+        "robot.mass[2]: expected a number, got the string \"x\""
+    );
+    assert_eq!(
+        err("[solver]\nrtol = 0"),
+        "solver.rtol: expected a number in (0, 1), got 0"
+    );
     assert_eq!(err("gait = 3"), "gait: expected a table, got 3");
     // Robot values go through the model's validation, which names the key too.
     assert!(err("[robot]\nmass = [1, 2, -3, 4, 5]").starts_with("robot.mass[2]:"));
@@ -104,9 +170,18 @@ fn errors_name_the_key_and_what_was_expected() {
 #[test]
 fn unknown_keys_and_tables_are_errors_that_name_them() {
     let e = Case::from_toml_str("[robot]\nmasses = [1, 2, 3, 4, 5]").unwrap_err();
-    assert!(matches!(&e, CaseError::UnknownKey { table, key, .. } if table == "robot" && key == "robot.masses"));
-    assert!(e.to_string().contains("unknown key robot.masses in [robot]"), "{e}");
-    assert!(e.to_string().contains("mass"), "lists the allowed keys: {e}");
+    assert!(
+        matches!(&e, CaseError::UnknownKey { table, key, .. } if table == "robot" && key == "robot.masses")
+    );
+    assert!(
+        e.to_string()
+            .contains("unknown key robot.masses in [robot]"),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("mass"),
+        "lists the allowed keys: {e}"
+    );
     assert_eq!(
         err("[plant]\nx = 1"),
         "unknown table [plant] (expected one of: robot, gait, control, solver)"
@@ -133,11 +208,17 @@ fn set_changes_one_scalar_and_revalidates() {
 
     let before = c.clone();
     let e = c.set("gait.period", -1.0).unwrap_err();
-    assert_eq!(e.to_string(), "gait.period: expected a positive finite number, got -1");
+    assert_eq!(
+        e.to_string(),
+        "gait.period: expected a positive finite number, got -1"
+    );
     assert!(c.set("gait.tf", -0.5).is_err(), "tf below t0");
     assert!(c.set("robot.mass[0]", f64::NAN).is_err());
     assert_eq!(c, before, "a rejected value leaves the case unchanged");
-    assert!(matches!(c.set("gait.speed", 1.0), Err(CaseError::UnknownScalar { .. })));
+    assert!(matches!(
+        c.set("gait.speed", 1.0),
+        Err(CaseError::UnknownScalar { .. })
+    ));
     assert!(c.set("robot.mass[5]", 1.0).is_err());
     assert!(c.set("gait.period[0]", 1.0).is_err());
     assert!(c.set("robot.convention", 1.0).is_err());
@@ -153,11 +234,17 @@ fn readings_enumerate_all_eight_with_the_base_first() {
         for b in &all[i + 1..] {
             assert_ne!(a, b);
         }
-        assert!(i == 0 || all[i - 1].changes() <= a.changes(), "ordered by number of changes");
+        assert!(
+            i == 0 || all[i - 1].changes() <= a.changes(),
+            "ordered by number of changes"
+        );
         assert_eq!(Reading::from_label(&a.label()).unwrap(), *a);
         assert_eq!(Case::default().with_reading(a).reading(), *a);
     }
-    assert_eq!(all[7].label(), "robot.convention=hanging,gait.swing_sign=1,gait.projection=ankle");
+    assert_eq!(
+        all[7].label(),
+        "robot.convention=hanging,gait.swing_sign=1,gait.projection=ankle"
+    );
     assert_eq!(all[7].changes(), 3);
     let r = Reading::from_label("gait.projection=ankle, robot.convention=hanging").unwrap();
     assert_eq!(r.label(), "robot.convention=hanging,gait.projection=ankle");

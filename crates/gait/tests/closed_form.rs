@@ -5,8 +5,32 @@ use gait::{ClosedForm, GaitError, IllPosed, ReducedBvp, Regime};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
-fn bvp(m1: f64, h1: f64, k: f64, f: f64, omega: f64, t0: f64, len: f64, a: f64, b: f64) -> ReducedBvp {
-    ReducedBvp { m1, h1, k, f, omega, t0, tf: t0 + len, theta10: a, theta1f: b }
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the nine numbers of the problem, in the paper's order"
+)]
+fn bvp(
+    m1: f64,
+    h1: f64,
+    k: f64,
+    f: f64,
+    omega: f64,
+    t0: f64,
+    len: f64,
+    a: f64,
+    b: f64,
+) -> ReducedBvp {
+    ReducedBvp {
+        m1,
+        h1,
+        k,
+        f,
+        omega,
+        t0,
+        tf: t0 + len,
+        theta10: a,
+        theta1f: b,
+    }
 }
 
 /// Largest |θ1,ode − θ1| over [t0, tf] for dopri at rtol = atol = 1e-12, started from the
@@ -59,13 +83,19 @@ fn check_analytic(cf: &ClosedForm) -> Result<(), TestCaseError> {
         // conditioning of oscillatory cases kept away from eigenvalues by the strategies.
         let scale = (b.m1 * ddth).abs() + (b.h1 * th).abs() + b.k.abs() + b.f.abs();
         let res = b.residual(t, th, ddth);
-        prop_assert!(res.abs() <= 1e-10 * scale, "residual {res} at t = {t} (scale {scale})");
+        prop_assert!(
+            res.abs() <= 1e-10 * scale,
+            "residual {res} at t = {t} (scale {scale})"
+        );
         // Central differences have truncation error (h²/6)|θ'''| ≈ 1.7e-9 (h·rate = 1e-4) of
         // the derivative's natural size rate·size, plus rounding ε·size/h ≈ 2e-12 of it
         // (relative); 1e-7 covers both with margin.
         if i > 0 && i < 40 {
             let fd1 = (cf.theta1(t + h) - cf.theta1(t - h)) / (2.0 * h);
-            prop_assert!((fd1 - dth).abs() <= 1e-7 * rate * size + 1e-7 * dth.abs(), "θ̇1 {dth} vs {fd1}");
+            prop_assert!(
+                (fd1 - dth).abs() <= 1e-7 * rate * size + 1e-7 * dth.abs(),
+                "θ̇1 {dth} vs {fd1}"
+            );
             let fd2 = (cf.dtheta1(t + h) - cf.dtheta1(t - h)) / (2.0 * h);
             prop_assert!(
                 (fd2 - ddth).abs() <= 1e-7 * rate * rate * size + 1e-7 * ddth.abs(),
@@ -87,7 +117,14 @@ fn check_integrator(cf: &ClosedForm) -> Result<(), TestCaseError> {
 
 fn common() -> impl Strategy<Value = (f64, f64, f64, f64, f64, f64)> {
     // K/M1, F/M1 of order 1..100 rad/s², Ω for T in [0.2, 5], t0, boundary values.
-    (-100.0..100.0f64, -100.0..100.0f64, 0.2..5.0f64, -2.0..2.0f64, -3.0..3.0f64, -3.0..3.0f64)
+    (
+        -100.0..100.0f64,
+        -100.0..100.0f64,
+        0.2..5.0f64,
+        -2.0..2.0f64,
+        -3.0..3.0f64,
+        -3.0..3.0f64,
+    )
 }
 
 proptest! {
@@ -232,9 +269,23 @@ fn resonance_with_textbook_coefficients() {
     // H1 = M1 Ω² exactly (Ω = 2π/3, L = 1: sin(ΩL) ≠ 0): the textbook form
     // C1 cos Ωt + C2 sin Ωt + C3 t sin Ωt − K/H1 must reproduce the stable form.
     let omega = 2.0 * PI / 3.0;
-    let cf = ClosedForm::new(bvp(2.0, 2.0 * omega * omega, 3.0, -5.0, omega, 0.0, 1.0, 1.4, 1.75)).unwrap();
+    let cf = ClosedForm::new(bvp(
+        2.0,
+        2.0 * omega * omega,
+        3.0,
+        -5.0,
+        omega,
+        0.0,
+        1.0,
+        1.4,
+        1.75,
+    ))
+    .unwrap();
     assert_eq!(cf.regime(), Regime::Resonant);
-    assert!(cf.c3().is_some_and(|c3| (c3 - 5.0 / (2.0 * 2.0 * omega)).abs() < 1e-15));
+    assert!(
+        cf.c3()
+            .is_some_and(|c3| (c3 - 5.0 / (2.0 * 2.0 * omega)).abs() < 1e-15)
+    );
     for i in 0..=10 {
         let t = f64::from(i) / 10.0;
         // Terms of order 1; rounding only.
@@ -261,12 +312,30 @@ fn large_r_l_gives_finite_values_and_overflowing_textbook_coefficients_are_none(
 #[test]
 fn dirichlet_eigenvalue_is_a_typed_error() {
     // λ = ω² with ω L = π: sin(ω L) = 0, the homogeneous BVP has the solution sin(ω τ).
-    let err = ClosedForm::new(bvp(1.0, PI * PI, 1.0, 1.0, 2.0 * PI, 0.0, 1.0, 0.0, 0.0)).unwrap_err();
-    assert!(matches!(err, GaitError::IllPosed(IllPosed::Eigenvalue { .. })), "{err}");
+    let err =
+        ClosedForm::new(bvp(1.0, PI * PI, 1.0, 1.0, 2.0 * PI, 0.0, 1.0, 0.0, 0.0)).unwrap_err();
+    assert!(
+        matches!(err, GaitError::IllPosed(IllPosed::Eigenvalue { .. })),
+        "{err}"
+    );
     assert!(err.to_string().contains("sin(ω (tf − t0))"), "{err}");
     // 2π as well (the default T = tf − t0 = 1 at resonance is such a case).
-    let err = ClosedForm::new(bvp(1.0, 4.0 * PI * PI, 1.0, 1.0, 2.0 * PI, 0.0, 1.0, 0.0, 0.0)).unwrap_err();
-    assert!(matches!(err, GaitError::IllPosed(IllPosed::Eigenvalue { .. })));
+    let err = ClosedForm::new(bvp(
+        1.0,
+        4.0 * PI * PI,
+        1.0,
+        1.0,
+        2.0 * PI,
+        0.0,
+        1.0,
+        0.0,
+        0.0,
+    ))
+    .unwrap_err();
+    assert!(matches!(
+        err,
+        GaitError::IllPosed(IllPosed::Eigenvalue { .. })
+    ));
 }
 
 #[test]
@@ -292,7 +361,18 @@ fn degenerate_problems_are_typed_errors() {
 
 #[test]
 fn samples_are_eleven_equally_spaced_points_including_both_ends() {
-    let cf = ClosedForm::new(bvp(60.0, -378.0, 593.0, -5.0, 2.0 * PI, 0.0, 1.0, 1.4, 1.75)).unwrap();
+    let cf = ClosedForm::new(bvp(
+        60.0,
+        -378.0,
+        593.0,
+        -5.0,
+        2.0 * PI,
+        0.0,
+        1.0,
+        1.4,
+        1.75,
+    ))
+    .unwrap();
     let s = cf.samples(11);
     assert_eq!(s.len(), 11);
     for (i, [t, th]) in s.iter().enumerate() {

@@ -1,12 +1,18 @@
 //! The computed-torque closed loop (16)–(17) on the full model, and the eigenvalues of (4).
 
 use gait::linear::{closed_loop_eigenvalues, open_loop_eigenvalues};
-use gait::{Case, ClosedForm, GaitError, Reading, SimOptions, desired, reduce, simulate, simulate_with, theta_eq};
+use gait::{
+    Case, ClosedForm, GaitError, Reading, SimOptions, desired, reduce, simulate, simulate_with,
+    theta_eq,
+};
 use model::Vector5;
 use nalgebra::{Cholesky, SymmetricEigen};
 
 fn cases() -> Vec<Case> {
-    Reading::all().iter().map(|r| Case::default().with_reading(r)).collect()
+    Reading::all()
+        .iter()
+        .map(|r| Case::default().with_reading(r))
+        .collect()
 }
 
 /// e(τ) for ë + kv ė + kp e = 0, e(0) = e0, ė(0) = 0 (all three root configurations).
@@ -40,7 +46,12 @@ fn zero_offset_torques_equal_inverse_dynamics_along_the_desired_trajectory() {
             // The simulated state differs from θd by the integrator's error (≤ ~1e-10 rad at
             // tolerance 1e-10); (17) multiplies it by at most ‖M‖·Kp ≈ 60·100 plus the
             // gravity stiffness ≈ 400 N m/rad: |ΔU| ≲ 1e4 × 1e-10 = 1e-6 ≈ 2e-8·max|U|.
-            assert!((u_sim - u_id).amax() <= 1e-6 * umax, "{} at t = {}: {u_sim} vs {u_id}", case.reading(), s.t[k]);
+            assert!(
+                (u_sim - u_id).amax() <= 1e-6 * umax,
+                "{} at t = {}: {u_sim} vs {u_id}",
+                case.reading(),
+                s.t[k]
+            );
             assert!((Vector5::from(s.theta_d[k]) - qd).amax() <= 1e-15);
         }
     }
@@ -59,15 +70,19 @@ fn max_abs_u_is_located_on_the_true_maximum() {
             let t = case.gait.t0 + (case.gait.tf - case.gait.t0) * f64::from(j) / f64::from(n);
             let (qd, dqd, ddqd) = desired(&cf, &case.gait, t);
             let u = robot.inverse_dynamics(&qd, &dqd, &ddqd);
-            for i in 0..5 {
-                brute[i] = brute[i].max(u[i].abs());
+            for (b, x) in brute.iter_mut().zip(u.iter()) {
+                *b = b.max(x.abs());
             }
         }
-        for i in 0..5 {
+        for (i, (&rep, &b)) in sim.report.max_abs_u.iter().zip(&brute).enumerate() {
             // A grid of spacing 5e-5 misses an interior maximum by ½|U''|·(2.5e-5)² ≲ 1e-7
             // relative; the simulation's U differs from inverse dynamics by ≲ 2e-8 (see above).
-            let (rep, b) = (sim.report.max_abs_u[i], brute[i]);
-            assert!((rep - b).abs() <= 1e-6 * b.max(1.0), "{} U{}: {rep} vs {b}", case.reading(), i + 1);
+            assert!(
+                (rep - b).abs() <= 1e-6 * b.max(1.0),
+                "{} U{}: {rep} vs {b}",
+                case.reading(),
+                i + 1
+            );
         }
     }
 }
@@ -79,8 +94,16 @@ fn energy_balance_closes_to_the_integrator_tolerance() {
         let sim = simulate(&case).unwrap();
         // E(t) − E(t0) − W(t) is a sum of integrator errors in θ̇ (~1e-10 relative) times the
         // momentum scale, relative to the energy scale: expected ~1e-10, 1e-7 leaves margin.
-        assert!(sim.report.energy_balance_error <= 1e-7, "{}: {}", case.reading(), sim.report.energy_balance_error);
-        assert!(sim.energy_scale > 1.0, "the robot does work of order joules");
+        assert!(
+            sim.report.energy_balance_error <= 1e-7,
+            "{}: {}",
+            case.reading(),
+            sim.report.energy_balance_error
+        );
+        assert!(
+            sim.energy_scale > 1.0,
+            "the robot does work of order joules"
+        );
     }
 }
 
@@ -96,21 +119,35 @@ fn initial_offset_decays_at_the_rate_of_the_pd_roots() {
     let s = &sim.series;
     for k in 0..s.t.len() {
         let tau = s.t[k] - case.gait.t0;
-        for i in 0..5 {
+        for (i, &e0i) in e0.iter().enumerate() {
             let e = s.theta[k][i] - s.theta_d[k][i];
-            let expect = pd_error(case.control.kp[i], case.control.kv[i], e0[i], tau);
+            let expect = pd_error(case.control.kp[i], case.control.kv[i], e0i, tau);
             // Computed torque makes θ̈ = θ̈d − Kv ė − Kp e exactly, so e follows (16) up to
             // the integrator's global error, ~1e-9 rad at tolerance 1e-10.
-            assert!((e - expect).abs() <= 1e-7, "joint {} at τ = {tau}: {e} vs {expect}", i + 1);
+            assert!(
+                (e - expect).abs() <= 1e-7,
+                "joint {} at τ = {tau}: {e} vs {expect}",
+                i + 1
+            );
         }
     }
     let worst = e0.iter().map(|x: &f64| x.abs()).fold(0.0, f64::max);
-    assert!((sim.report.max_tracking_error - worst).abs() <= 1e-12, "the offset itself at t0 is the largest error");
+    assert!(
+        (sim.report.max_tracking_error - worst).abs() <= 1e-12,
+        "the offset itself at t0 is the largest error"
+    );
 }
 
 #[test]
 fn csv_has_the_documented_columns() {
-    let sim = simulate_with(&Case::default(), &SimOptions { samples: 11, per_step: 4 }).unwrap();
+    let sim = simulate_with(
+        &Case::default(),
+        &SimOptions {
+            samples: 11,
+            per_step: 4,
+        },
+    )
+    .unwrap();
     let csv = sim.to_csv();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 12);
@@ -118,10 +155,24 @@ fn csv_has_the_documented_columns() {
         lines[0],
         "t,theta1,theta2,theta3,theta4,theta5,theta_d1,theta_d2,theta_d3,theta_d4,theta_d5,U1,U2,U3,U4,U5"
     );
-    assert!(lines[1..].iter().all(|l| l.split(',').count() == 16 && l.split(',').all(|x| x.parse::<f64>().is_ok())));
-    let fast = simulate_with(&Case::default(), &SimOptions { samples: 0, per_step: 4 }).unwrap();
+    assert!(
+        lines[1..]
+            .iter()
+            .all(|l| l.split(',').count() == 16 && l.split(',').all(|x| x.parse::<f64>().is_ok()))
+    );
+    let fast = simulate_with(
+        &Case::default(),
+        &SimOptions {
+            samples: 0,
+            per_step: 4,
+        },
+    )
+    .unwrap();
     assert!(fast.series.t.is_empty());
-    assert_eq!(fast.report, sim.report, "the series does not change the maxima");
+    assert_eq!(
+        fast.report, sim.report,
+        "the series does not change the maxima"
+    );
 }
 
 #[test]
@@ -218,10 +269,17 @@ fn open_loop_eigenvalues_are_square_roots_of_the_generalized_gravity_stiffness()
             }
         }
         let got = open_loop_eigenvalues(&robot).unwrap();
-        let scale = expect.iter().map(|e| e.0.abs().max(e.1.abs())).fold(0.0, f64::max);
+        let scale = expect
+            .iter()
+            .map(|e| e.0.abs().max(e.1.abs()))
+            .fold(0.0, f64::max);
         // Eigenvalues of a nonnormal 10×10 matrix: ~1e-12·scale from faer (zero real parts come
         // out as ±1e-15); 1e-8 relative is generous.
         let d = spectrum_distance(&got, &expect);
-        assert!(d <= 1e-8 * scale, "{}: {got:?} vs {expect:?}", case.reading());
+        assert!(
+            d <= 1e-8 * scale,
+            "{}: {got:?} vs {expect:?}",
+            case.reading()
+        );
     }
 }

@@ -25,7 +25,12 @@ fn gravity_jacobian_fd(robot: &Robot, q: &Vector5) -> Matrix5 {
 fn weights(robot: &Robot, projection: Projection) -> Vector5 {
     match projection {
         Projection::Rows => Vector5::repeat(1.0),
-        Projection::Ankle => robot.torque_map().transpose().lu().solve(&Vector5::x()).expect("D_true is invertible"),
+        Projection::Ankle => robot
+            .torque_map()
+            .transpose()
+            .lu()
+            .solve(&Vector5::x())
+            .expect("D_true is invertible"),
     }
 }
 
@@ -35,7 +40,13 @@ fn assumed(case: &Case, t: f64, th1: f64, ddth1: f64) -> (Vector5, Vector5) {
     let g = &case.gait;
     let s = g.swing_sign;
     let x = PI * t / g.period;
-    let q = Vector5::new(th1, th1, FRAC_PI_2, th1 + g.alpha, th1 + s * x.sin().powi(2));
+    let q = Vector5::new(
+        th1,
+        th1,
+        FRAC_PI_2,
+        th1 + g.alpha,
+        th1 + s * x.sin().powi(2),
+    );
     let ddq = Vector5::new(
         ddth1,
         ddth1,
@@ -142,9 +153,15 @@ fn model_gravity_jacobian_matches_finite_differences_at_the_equilibrium() {
     for reading in Reading::all() {
         let robot = Case::default().with_reading(&reading).robot().unwrap();
         let q0 = theta_eq();
-        let (exact, fd) = (robot.gravity_jacobian(&q0), gravity_jacobian_fd(&robot, &q0));
+        let (exact, fd) = (
+            robot.gravity_jacobian(&q0),
+            gravity_jacobian_fd(&robot, &q0),
+        );
         // See gravity_jacobian_fd: ~1e-8 relative to |G| ~ 1e2.
-        assert!((exact - fd).amax() <= 1e-6 * (1.0 + exact.amax()), "{reading}");
+        assert!(
+            (exact - fd).amax() <= 1e-6 * (1.0 + exact.amax()),
+            "{reading}"
+        );
     }
 }
 
@@ -152,16 +169,27 @@ fn model_gravity_jacobian_matches_finite_differences_at_the_equilibrium() {
 fn the_periodic_forcing_is_odd_in_the_swing_sign() {
     // d_c = (0, 0, 0, 0, −s/2), so F = wᵀ(P − Ω² M) d_c is linear in s; K shifts by wᵀ P e5·(Δs/2).
     for base in Reading::all().into_iter().filter(|r| r.swing_sign < 0.0) {
-        let flipped = Reading { swing_sign: 1.0, ..base };
+        let flipped = Reading {
+            swing_sign: 1.0,
+            ..base
+        };
         let case = Case::default();
         let (c1, c2) = (case.with_reading(&base), case.with_reading(&flipped));
         let robot = c1.robot().unwrap();
-        let (r1, r2) = (reduce(&robot, &c1.gait).unwrap(), reduce(&robot, &c2.gait).unwrap());
+        let (r1, r2) = (
+            reduce(&robot, &c1.gait).unwrap(),
+            reduce(&robot, &c2.gait).unwrap(),
+        );
         // Two evaluations of the same products with opposite signs: exact up to rounding.
         assert!((r1.f + r2.f).abs() <= 1e-12 * r1.f.abs().max(1.0));
         assert!((r1.f_gravity + r2.f_gravity).abs() <= 1e-12 * r1.f_gravity.abs().max(1.0));
-        let pe5 = r1.weights.dot(&robot.gravity_jacobian(&theta_eq()).column(4));
+        let pe5 = r1
+            .weights
+            .dot(&robot.gravity_jacobian(&theta_eq()).column(4));
         assert!((r2.k - r1.k - pe5).abs() <= 1e-12 * r1.k.abs());
-        assert!((r1.m1 - r2.m1).abs() <= 1e-15 * r1.m1.abs() && (r1.h1 - r2.h1).abs() <= 1e-15 * r1.h1.abs());
+        assert!(
+            (r1.m1 - r2.m1).abs() <= 1e-15 * r1.m1.abs()
+                && (r1.h1 - r2.h1).abs() <= 1e-15 * r1.h1.abs()
+        );
     }
 }

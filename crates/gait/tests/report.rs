@@ -1,0 +1,63 @@
+//! The JSON the CLI prints: key names of DESIGN.md, and the ODE cross-check at the default case.
+
+use gait::{Case, Reading, reduce_report, simulate};
+
+#[test]
+fn reduce_report_has_the_design_keys() {
+    let rep = reduce_report(&Case::default()).unwrap();
+    let json = serde_json::to_value(&rep).unwrap();
+    let obj = json.as_object().unwrap();
+    for key in [
+        "M1",
+        "H1",
+        "K",
+        "F",
+        "M2",
+        "regime",
+        "r",
+        "C1",
+        "C2",
+        "C3",
+        "theta1",
+        "ode_max_deviation",
+    ] {
+        assert!(obj.contains_key(key), "missing {key}");
+    }
+    let theta1 = obj["theta1"].as_array().unwrap();
+    assert_eq!(theta1.len(), 11);
+    assert_eq!(theta1[0].as_array().unwrap().len(), 2);
+    assert!(obj["regime"].is_string());
+}
+
+#[test]
+fn ode_cross_check_is_within_1e_9_for_every_reading_of_the_default_case() {
+    for r in Reading::all() {
+        let rep = reduce_report(&Case::default().with_reading(&r)).unwrap();
+        // DESIGN/issue 4: dopri at rtol = atol = 1e-11 stays within 1e-9 of the closed form
+        // (global error ~1e-11, amplified by e^{rL} ≈ 12 for r ≈ 2.5).
+        assert!(
+            rep.ode_max_deviation <= 1e-9,
+            "{r}: {}",
+            rep.ode_max_deviation
+        );
+        assert_eq!(rep.reading, r.label());
+    }
+}
+
+#[test]
+fn simulation_report_has_the_design_keys() {
+    let sim = simulate(&Case::default()).unwrap();
+    let json = serde_json::to_value(&sim.report).unwrap();
+    let obj = json.as_object().unwrap();
+    for key in [
+        "max_abs_u",
+        "max_tracking_error",
+        "energy_balance_error",
+        "nfev",
+        "naccept",
+        "nreject",
+    ] {
+        assert!(obj.contains_key(key), "missing {key}");
+    }
+    assert_eq!(obj["max_abs_u"].as_array().unwrap().len(), 5);
+}
