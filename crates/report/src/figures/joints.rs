@@ -147,11 +147,7 @@ pub fn joints(input: &JointsInput) -> Result<Figure, FigureError> {
             format_value(worst)
         ));
         let exact: Vec<String> = (0..5)
-            .filter(|&i| {
-                errors
-                    .as_ref()
-                    .is_some_and(|e| e[i].iter().any(|v| *v == 0.0))
-            })
+            .filter(|&i| errors.as_ref().is_some_and(|e| e[i].contains(&0.0)))
             .map(|i| (i + 1).to_string())
             .collect();
         if !exact.is_empty() {
