@@ -242,6 +242,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
     let mut terminal: Option<usize> = None;
 
     let mut facold: f64 = 1.0e-4;
+    let mut stiff_countdown = nstiff; // NACCPT mod NSTIFF == 0 when it reaches 0
     let mut reject = false;
     let mut last = false;
     let mut hlamb = 0.0;
@@ -270,24 +271,29 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
 
         // The stages, in Hairer's order of operations.
         {
-            let (ys, k1s) = (y.as_slice(), k1.as_slice());
-            let y1s = y1.as_mut_slice();
+            let (ys, k1s) = (&y.as_slice()[..n], &k1.as_slice()[..n]);
+            let y1s = &mut y1.as_mut_slice()[..n];
             for i in 0..n {
                 y1s[i] = ys[i] + h * A21 * k1s[i];
             }
         }
         f(x + C2 * h, &y1, &mut k2);
         {
-            let (ys, k1s, k2s) = (y.as_slice(), k1.as_slice(), k2.as_slice());
-            let y1s = y1.as_mut_slice();
+            let (ys, k1s, k2s) = (&y.as_slice()[..n], &k1.as_slice()[..n], &k2.as_slice()[..n]);
+            let y1s = &mut y1.as_mut_slice()[..n];
             for i in 0..n {
                 y1s[i] = ys[i] + h * (A31 * k1s[i] + A32 * k2s[i]);
             }
         }
         f(x + C3 * h, &y1, &mut k3);
         {
-            let (ys, k1s, k2s, k3s) = (y.as_slice(), k1.as_slice(), k2.as_slice(), k3.as_slice());
-            let y1s = y1.as_mut_slice();
+            let (ys, k1s, k2s, k3s) = (
+                &y.as_slice()[..n],
+                &k1.as_slice()[..n],
+                &k2.as_slice()[..n],
+                &k3.as_slice()[..n],
+            );
+            let y1s = &mut y1.as_mut_slice()[..n];
             for i in 0..n {
                 y1s[i] = ys[i] + h * (A41 * k1s[i] + A42 * k2s[i] + A43 * k3s[i]);
             }
@@ -295,13 +301,13 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         f(x + C4 * h, &y1, &mut k4);
         {
             let (ys, k1s, k2s, k3s, k4s) = (
-                y.as_slice(),
-                k1.as_slice(),
-                k2.as_slice(),
-                k3.as_slice(),
-                k4.as_slice(),
+                &y.as_slice()[..n],
+                &k1.as_slice()[..n],
+                &k2.as_slice()[..n],
+                &k3.as_slice()[..n],
+                &k4.as_slice()[..n],
             );
-            let y1s = y1.as_mut_slice();
+            let y1s = &mut y1.as_mut_slice()[..n];
             for i in 0..n {
                 y1s[i] = ys[i] + h * (A51 * k1s[i] + A52 * k2s[i] + A53 * k3s[i] + A54 * k4s[i]);
             }
@@ -309,14 +315,14 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         f(x + C5 * h, &y1, &mut k5);
         {
             let (ys, k1s, k2s, k3s, k4s, k5s) = (
-                y.as_slice(),
-                k1.as_slice(),
-                k2.as_slice(),
-                k3.as_slice(),
-                k4.as_slice(),
-                k5.as_slice(),
+                &y.as_slice()[..n],
+                &k1.as_slice()[..n],
+                &k2.as_slice()[..n],
+                &k3.as_slice()[..n],
+                &k4.as_slice()[..n],
+                &k5.as_slice()[..n],
             );
-            let yss = ysti.as_mut_slice();
+            let yss = &mut ysti.as_mut_slice()[..n];
             for i in 0..n {
                 yss[i] = ys[i]
                     + h * (A61 * k1s[i]
@@ -330,14 +336,14 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         f(xph, &ysti, &mut k6);
         {
             let (ys, k1s, k3s, k4s, k5s, k6s) = (
-                y.as_slice(),
-                k1.as_slice(),
-                k3.as_slice(),
-                k4.as_slice(),
-                k5.as_slice(),
-                k6.as_slice(),
+                &y.as_slice()[..n],
+                &k1.as_slice()[..n],
+                &k3.as_slice()[..n],
+                &k4.as_slice()[..n],
+                &k5.as_slice()[..n],
+                &k6.as_slice()[..n],
             );
-            let y1s = y1.as_mut_slice();
+            let y1s = &mut y1.as_mut_slice()[..n];
             for i in 0..n {
                 y1s[i] = ys[i]
                     + h * (A71 * k1s[i]
@@ -353,26 +359,41 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
 
         // Error estimate: RMS of e_i / sk_i.
         let err = {
-            let (ys, y1s) = (y.as_slice(), y1.as_slice());
+            let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
             let (k1s, k3s, k4s, k5s, k6s, k7s) = (
-                k1.as_slice(),
-                k3.as_slice(),
-                k4.as_slice(),
-                k5.as_slice(),
-                k6.as_slice(),
-                k7.as_slice(),
+                &k1.as_slice()[..n],
+                &k3.as_slice()[..n],
+                &k4.as_slice()[..n],
+                &k5.as_slice()[..n],
+                &k6.as_slice()[..n],
+                &k7.as_slice()[..n],
             );
             let mut err = 0.0;
-            for i in 0..n {
-                let e = (E1 * k1s[i]
-                    + E3 * k3s[i]
-                    + E4 * k4s[i]
-                    + E5 * k5s[i]
-                    + E6 * k6s[i]
-                    + E7 * k7s[i])
-                    * h;
-                let sk = tol.sk(i, ys[i].abs().max(y1s[i].abs()));
-                err += (e / sk) * (e / sk);
+            macro_rules! accumulate {
+                ($sk:expr) => {
+                    for i in 0..n {
+                        let e = (E1 * k1s[i]
+                            + E3 * k3s[i]
+                            + E4 * k4s[i]
+                            + E5 * k5s[i]
+                            + E6 * k6s[i]
+                            + E7 * k7s[i])
+                            * h;
+                        let sk = $sk(i, ys[i].abs().max(y1s[i].abs()));
+                        err += (e / sk) * (e / sk);
+                    }
+                };
+            }
+            match &tol {
+                Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
+                Tol::Vector(a, r) => {
+                    let (a, r) = (&a[..n], &r[..n]);
+                    accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+                }
+                Tol::Mixed(a, r) => {
+                    let (a, r) = (&a[..n], &r[..n]);
+                    accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+                }
             }
             (err / n as f64).sqrt()
         };
@@ -383,6 +404,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         } else {
             err <= 1.0
         };
+        // Hairer: FAC11 = ERR**EXPO1; FAC = FAC11/FACOLD**BETA; FAC = MAX(FACC2, MIN(FACC1, FAC/SAFE)).
         let fac11 = err.powf(expo1);
         let fac = facc2.max(facc1.min(fac11 / facold.powf(beta) / safe));
         let mut hnew = h / fac;
@@ -390,11 +412,19 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         if accepted {
             facold = err.max(1.0e-4);
             stats.naccept += 1;
+            stiff_countdown = stiff_countdown.saturating_sub(1);
 
             // Stiffness detection (Hairer, §IV.2): h·λ estimated from the last two stages.
-            if nstiff > 0 && (stats.naccept % nstiff == 0 || iasti > 0) {
-                let (k7s, k6s, y1s, yss) =
-                    (k7.as_slice(), k6.as_slice(), y1.as_slice(), ysti.as_slice());
+            if nstiff > 0 && (stiff_countdown == 0 || iasti > 0) {
+                if stiff_countdown == 0 {
+                    stiff_countdown = nstiff;
+                }
+                let (k7s, k6s, y1s, yss) = (
+                    &k7.as_slice()[..n],
+                    &k6.as_slice()[..n],
+                    &y1.as_slice()[..n],
+                    &ysti.as_slice()[..n],
+                );
                 let (mut stnum, mut stden) = (0.0, 0.0);
                 for i in 0..n {
                     stnum += (k7s[i] - k6s[i]).powi(2);
@@ -423,14 +453,14 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             }
 
             if need_con {
-                let (ys, y1s) = (y.as_slice(), y1.as_slice());
+                let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
                 let (k1s, k3s, k4s, k5s, k6s, k7s) = (
-                    k1.as_slice(),
-                    k3.as_slice(),
-                    k4.as_slice(),
-                    k5.as_slice(),
-                    k6.as_slice(),
-                    k7.as_slice(),
+                    &k1.as_slice()[..n],
+                    &k3.as_slice()[..n],
+                    &k4.as_slice()[..n],
+                    &k5.as_slice()[..n],
+                    &k6.as_slice()[..n],
+                    &k7.as_slice()[..n],
                 );
                 let (c0, rest) = con.split_at_mut(n);
                 let (c1, rest) = rest.split_at_mut(n);
