@@ -324,3 +324,15 @@ pub fn torques_figure(sim: &gait::Simulation) -> Result<Figure, figures::FigureE
         u: std::array::from_fn(|i| u.iter().map(|r| r[i]).collect()),
     })
 }
+
+/// Figure 8: eigenvalues of A of (4), open loop and with the PD feedback of (17).
+pub fn eigen_figure(case: &Case, robot: &Robot) -> Result<Figure, figures::FigureError> {
+    let pairs = |v: Result<Vec<gait::Eigenvalue>, gait::GaitError>| {
+        v.map(|v| v.iter().map(|z| (z.re, z.im)).collect())
+            .unwrap_or_default()
+    };
+    figures::eigenvalues(&figures::EigenInput {
+        open_loop: pairs(gait::open_loop_eigenvalues(robot)),
+        closed_loop: pairs(gait::closed_loop_eigenvalues(robot, &case.control)),
+    })
+}

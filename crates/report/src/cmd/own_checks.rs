@@ -274,5 +274,44 @@ pub fn gait_checks(case: &Case) -> Vec<CheckRow> {
             rows.push(row("closed_loop.tracking_error", f64::NAN, 1e-7));
         }
     }
+    // Linearised about θeq, the computed-torque loop is exactly θ̃'' + Kv θ̃' + Kp θ̃ = 0: its
+    // eigenvalues are the roots of s² + kv_i s + kp_i. The default kp = 100, kv = 20 makes a
+    // double root (a defective matrix), whose computed eigenvalues split by ≈ √(ε‖A‖) ≈ 1e-7.
+    let distance = case
+        .robot()
+        .ok()
+        .and_then(|robot| gait::closed_loop_eigenvalues(&robot, &case.control).ok())
+        .map(|ev| {
+            let roots: Vec<(f64, f64)> = (0..5)
+                .flat_map(|i| {
+                    let (kp, kv) = (case.control.kp[i], case.control.kv[i]);
+                    let disc = kv * kv - 4.0 * kp;
+                    if disc >= 0.0 {
+                        vec![
+                            ((-kv + disc.sqrt()) / 2.0, 0.0),
+                            ((-kv - disc.sqrt()) / 2.0, 0.0),
+                        ]
+                    } else {
+                        vec![
+                            (-kv / 2.0, (-disc).sqrt() / 2.0),
+                            (-kv / 2.0, -(-disc).sqrt() / 2.0),
+                        ]
+                    }
+                })
+                .collect();
+            ev.iter()
+                .map(|z| {
+                    roots
+                        .iter()
+                        .map(|r| (z.re - r.0).hypot(z.im - r.1))
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(0.0, f64::max)
+        });
+    rows.push(row(
+        "linearization.closed_loop_eigenvalues_vs_pd_roots",
+        distance.unwrap_or(f64::NAN),
+        1e-5,
+    ));
     rows
 }

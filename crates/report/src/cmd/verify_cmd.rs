@@ -9,8 +9,10 @@ use clap::Args;
 use serde_json::{Value, json};
 
 use super::{CliError, figure_data, gait_error, load_case, own_checks};
+use crate::baseline::{Tol, Tolerances};
+use crate::document::{CaseEntry, CheckLine, ClaimLine, ConsistencyLine, Erratum, ReportInput};
 use crate::figures::Figure;
-use crate::summary::{ClaimRow, Summary, SummaryFormat};
+use crate::summary::{CheckStatus, ClaimRow, Summary, SummaryFormat};
 
 /// Arguments of `fivelink verify`.
 #[derive(Debug, Args)]
@@ -168,6 +170,7 @@ pub fn compute(case: &gait::Case, ledger: &ledger::Ledger) -> Result<Outcome, Cl
     if let Some(sim) = &sim {
         results.push(figure_data::torques_figure(sim));
     }
+    results.push(figure_data::eigen_figure(case, &robot));
     let mut figures = Vec::new();
     let mut figure_errors = Vec::new();
     for r in results {
@@ -193,6 +196,247 @@ fn case_json(case: &gait::Case) -> Value {
         .unwrap_or(Value::Null)
 }
 
+/// The regression gate's tolerance per metric (longest matching prefix wins). Statuses must
+/// match exactly everywhere; these bound how far a number may move.
+pub fn tolerances() -> Tolerances {
+    Tolerances::default()
+        // The tool's own checks are error measurements near round-off or integrator
+        // tolerance (1e-16 … 1e-9): they may move by a factor across compilers and libm, and
+        // only their pass/fail status is a contract. Allow a factor 2, or anything below 1e-9.
+        .with(
+            "checks.",
+            Tol {
+                rel: 1.0,
+                abs: 1e-9,
+            },
+        )
+        // A claim's residual is either round-off (holds; well below the 1e-9 verdict
+        // tolerance) or an O(1e-3 … 1e2) discrepancy (fails) that is a property of the
+        // printed formula: the latter must stay put to 1e-4.
+        .with(
+            "claims.",
+            Tol {
+                rel: 1e-4,
+                abs: 1e-10,
+            },
+        )
+        // Integrator-level numbers of the sections (deviations, balance errors): a factor 2.
+        .with(
+            "reduced.ode_max_deviation",
+            Tol {
+                rel: 1.0,
+                abs: 1e-9,
+            },
+        )
+        .with(
+            "closed_loop.max_tracking_error",
+            Tol {
+                rel: 1.0,
+                abs: 1e-9,
+            },
+        )
+        .with(
+            "closed_loop.energy_balance_error",
+            Tol {
+                rel: 1.0,
+                abs: 1e-9,
+            },
+        )
+        .with(
+            "closed_loop.nfev",
+            Tol {
+                rel: 0.05,
+                abs: 0.0,
+            },
+        )
+        .with(
+            "closed_loop.naccept",
+            Tol {
+                rel: 0.05,
+                abs: 0.0,
+            },
+        )
+        .with("closed_loop.nreject", Tol { rel: 0.5, abs: 5.0 })
+}
+
+/// What a check measures, for the report.
+fn describe_check(id: &str) -> &'static str {
+    let table: [(&str, &str); 17] = [
+        (
+            "closed_form_vs_ad",
+            "closed-form M, H, G vs automatic differentiation of L = T − V (64 random states), relative",
+        ),
+        (
+            "mass_symmetric",
+            "max |M − Mᵀ| / max |M| over 64 random states",
+        ),
+        (
+            "mass_not_positive_definite",
+            "states (of 64) where the Cholesky factorisation of M fails",
+        ),
+        (
+            "mdot_minus_2c_skew",
+            "max |N + Nᵀ| with N = Ṁ − 2C (Ṁ by AD), relative",
+        ),
+        ("h_at_rest", "max |H(θ, 0)|"),
+        (
+            "inverse_forward_identity",
+            "inverse ∘ forward dynamics on the torques, relative",
+        ),
+        (
+            "passive_energy_drift",
+            "relative drift of T + V along the passive flow (U = 0), 1 s, rtol = atol = 1e-11",
+        ),
+        (
+            "step_counts_vs_hairer",
+            "|Δ| of NFCN, NSTEP, NACCPT, NREJCT against Hairer's published Arenstorf run",
+        ),
+        (
+            "final_state_vs_hairer",
+            "max |y(T) − published y(T)| of the Arenstorf run",
+        ),
+        (
+            "error_ratio",
+            "global error at tol 1e-9 over that at 1e-6, Kepler orbit vs Kepler's equation",
+        ),
+        (
+            "closed_form_vs_integration",
+            "max |closed form − dopri integration of (14)| over [t0, tf], rad",
+        ),
+        (
+            "tracking_error",
+            "max |θ − θd| of the closed loop (17), rad",
+        ),
+        (
+            "work_energy_balance",
+            "max |E(t) − E(t0) − ∫θ̇ᵀD_true U dt| / energy scale",
+        ),
+        (
+            "corrections_that_fail",
+            "corrections in derivations/ that the checker does not confirm",
+        ),
+        (
+            "claims_not_loaded",
+            "claims with parse, symbol or target errors",
+        ),
+        (
+            "closed_loop_eigenvalues",
+            "max distance of the closed-loop eigenvalues of (4) from the roots of s² + kv s + kp",
+        ),
+        ("valid", "the robot parameters are valid"),
+    ];
+    table
+        .iter()
+        .find(|(k, _)| id.contains(k))
+        .map_or("", |(_, d)| d)
+}
+
+/// Assemble the report document from the outcome.
+pub fn document(case: &gait::Case, out: &Outcome, notes: Vec<String>) -> ReportInput {
+    let claims = out
+        .ledger
+        .claims
+        .iter()
+        .zip(&out.summary.claims)
+        .map(|(c, row)| {
+            let mut why = Vec::new();
+            if c.status == ledger::Status::Fails {
+                match (c.corrected_status, &c.corrected) {
+                    (Some(ledger::Status::Holds), Some(k)) => why.push(format!("corrected: {k}")),
+                    _ if c.holds_under.is_empty() => {
+                        why.push("no alternative reading makes it hold".into())
+                    }
+                    _ => {}
+                }
+                if !c.holds_under.is_empty() {
+                    why.push(format!("holds under {}", c.holds_under.join(" or ")));
+                }
+            }
+            if let Some(n) = &c.note {
+                why.push(n.clone());
+            }
+            ClaimLine::from_row(row, why.join("; "))
+        })
+        .collect();
+    let errata = out
+        .ledger
+        .errata()
+        .into_iter()
+        .map(|e| Erratum {
+            equation: format!("({}) {}", e.equation, e.id),
+            printed: e.printed,
+            corrected: match (e.corrected, e.corrected_status) {
+                (Some(k), Some(ledger::Status::Holds)) => k,
+                (Some(k), _) => format!("{k} (NOT confirmed by the checker)"),
+                (None, _) if !e.holds_under.is_empty() => {
+                    format!("as printed, under {}", e.holds_under.join(" or "))
+                }
+                (None, _) => "—".into(),
+            },
+            evidence: e.evidence,
+        })
+        .collect();
+    let mut consistency: Vec<ConsistencyLine> = out
+        .ledger
+        .consistency
+        .iter()
+        .map(|c| ConsistencyLine {
+            id: c.id.clone(),
+            description: c.what.clone(),
+            value: c.residual,
+            limit: Some(out.ledger.tolerance),
+            ok: c.status == ledger::Status::Holds,
+        })
+        .collect();
+    consistency.extend(out.ledger.plausibility.iter().map(|p| ConsistencyLine {
+        id: p.id.clone(),
+        description: p.what.clone(),
+        value: p.value,
+        limit: Some(p.limit),
+        ok: p.status == ledger::Status::Holds,
+    }));
+    let checks = out
+        .summary
+        .checks
+        .iter()
+        .map(|c| CheckLine {
+            id: c.id.clone(),
+            description: describe_check(&c.id).to_string(),
+            status: c.status,
+            value: c.value,
+            limit: c.limit,
+        })
+        .collect();
+    let mut case_summary = Vec::new();
+    flatten("", &case_json(case), &mut case_summary);
+    ReportInput {
+        title: "fivelink: Arous & Boubaker (2014), verified equation by equation".into(),
+        notes,
+        case_summary,
+        claims,
+        errata,
+        consistency,
+        checks,
+        figures: out.figures.clone(),
+    }
+}
+
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<CaseEntry>) {
+    match v {
+        Value::Object(m) => {
+            for (k, v) in m {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, v, out);
+            }
+        }
+        other => out.push(CaseEntry::new(prefix, other.to_string().trim_matches('"'))),
+    }
+}
+
 /// Run `fivelink verify`.
 pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
     let start = Instant::now();
@@ -200,12 +444,59 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
     let dir = derivations_dir(args.derivations.as_deref())?;
     let ledger =
         ledger::load(&dir).map_err(|e| CliError::Input(super::one_line(&e.to_string())))?;
+    let baseline = args
+        .baseline
+        .clone()
+        .unwrap_or_else(|| args.out.join("baseline.json"));
+    // Fail early, before any work, when the gate has nothing to compare with.
+    if args.check && !baseline.is_file() {
+        return Err(CliError::Input(format!(
+            "no baseline at {}: run `fivelink verify --bless` to create it",
+            baseline.display()
+        )));
+    }
     let out = compute(&case, &ledger)?;
     let fmt = SummaryFormat::default();
     let summary_text = out.summary.to_json_string(&fmt);
 
-    let mut files: Vec<(String, Vec<u8>)> =
-        vec![("summary.json".into(), summary_text.clone().into_bytes())];
+    let mut notes = vec![
+        format!(
+            "Produced by `fivelink verify` (fivelink {}) from the claims in {}; reading: {}.",
+            env!("CARGO_PKG_VERSION"),
+            "derivations/arous-boubaker-2014",
+            if case.reading().label().is_empty() { "the paper's own (convention printed, s = −1, projection rows)".to_string() } else { case.reading().label() }
+        ),
+        "A claim's verdict comes only from its check: the printed expression evaluated against the model derived here at 64+ seeded random states and parameter sets (relative residual ≤ 1e-9 holds). holds_under lists the minimal alternative readings under which a failing claim holds.".into(),
+    ];
+    if let Ok(robot) = case.robot() {
+        notes.extend(
+            robot
+                .warnings()
+                .iter()
+                .map(|w| format!("Warning: {}: {}", w.key, w.message)),
+        );
+    }
+    notes.extend(
+        out.ledger
+            .errors
+            .iter()
+            .map(|e| format!("Claim not loaded: {e}")),
+    );
+    notes.extend(
+        out.figure_errors
+            .iter()
+            .map(|e| format!("Figure not drawn: {e}")),
+    );
+    let doc = document(&case, &out, notes);
+
+    let mut files: Vec<(String, Vec<u8>)> = vec![
+        ("summary.json".into(), summary_text.clone().into_bytes()),
+        (
+            "REPORT.md".into(),
+            crate::markdown::render(&doc).into_bytes(),
+        ),
+        ("index.html".into(), crate::html::render(&doc).into_bytes()),
+    ];
     for f in &out.figures {
         files.push((f.file_name.clone(), f.svg.clone().into_bytes()));
     }
@@ -221,7 +512,7 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
         .summary
         .checks
         .iter()
-        .filter(|c| c.status == crate::summary::CheckStatus::Fail)
+        .filter(|c| c.status == CheckStatus::Fail)
         .collect();
     println!(
         "own checks: {} of {} pass{}",
@@ -240,10 +531,27 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
             )
         }
     );
+    let mut code = if failed.is_empty() { 0 } else { 1 };
+    if args.bless {
+        crate::atomic::write_atomic(&baseline, summary_text.as_bytes())
+            .map_err(|e| CliError::Input(format!("--bless: {e}")))?;
+        println!("baseline {} rewritten from this run", baseline.display());
+    }
+    if args.check {
+        let cmp = crate::baseline::check_against(&baseline, &out.summary, &fmt, &tolerances())
+            .map_err(|e| CliError::Input(e.to_string()))?;
+        print!("{}", cmp.to_text());
+        if cmp.has_regression() {
+            println!("regression against {}", baseline.display());
+            code = 1;
+        } else {
+            println!("no regression against {}", baseline.display());
+        }
+    }
     println!(
         "report written to {} in {:.2} s",
         args.out.display(),
         start.elapsed().as_secs_f64()
     );
-    Ok(if failed.is_empty() { 0 } else { 1 })
+    Ok(code)
 }
