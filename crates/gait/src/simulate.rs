@@ -204,9 +204,9 @@ fn golden_max(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
     let mut c = b - INV_PHI * (b - a);
     let mut d = a + INV_PHI * (b - a);
     let (mut fc, mut fd) = (f(c), f(d));
-    // 40 reductions shrink the bracket by 0.618^40 ≈ 4e-9; |U| is quadratic at an interior
+    // 30 reductions shrink the bracket by 0.618^30 ≈ 5e-7; |U| is quadratic at an interior
     // maximum, so the value is then exact to far below the integrator's tolerance.
-    for _ in 0..40 {
+    for _ in 0..30 {
         if fc > fd {
             b = d;
             d = c;
