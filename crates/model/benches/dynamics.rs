@@ -21,6 +21,20 @@ fn dynamics(c: &mut Criterion) {
     c.bench_function("terms", |b| {
         b.iter(|| robot.terms(black_box(&q), black_box(&dq)))
     });
+    // The two ingredients that dominate: five sin/cos pairs and a 5 × 5 Cholesky solve.
+    c.bench_function("std_sin_cos_x5", |b| {
+        b.iter(|| black_box(&q).map(f64::sin_cos))
+    });
+    c.bench_function("fast_sin_cos_x5", |b| {
+        b.iter(|| model::fast::sin_cos5(black_box(&q)))
+    });
+    let m = robot.mass_matrix(&q);
+    c.bench_function("fast_cholesky_solve", |b| {
+        b.iter(|| model::fast::cholesky_solve(black_box(&m), black_box(&u)))
+    });
+    c.bench_function("nalgebra_cholesky_solve", |b| {
+        b.iter(|| black_box(m).cholesky().map(|ch| ch.solve(black_box(&u))))
+    });
     c.bench_function("inverse_dynamics", |b| {
         b.iter(|| robot.inverse_dynamics(black_box(&q), black_box(&dq), black_box(&u)))
     });

@@ -12,6 +12,7 @@
 //! stance ankle at the origin, y up, gravity −y. Array indices are 0-based: `mass[0]` is m1.
 
 pub mod ad;
+pub mod fast;
 pub mod geometry;
 mod params;
 pub mod robot;

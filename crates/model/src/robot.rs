@@ -23,9 +23,10 @@
 //! [`crate::ad`] recomputes all of this from the centre-of-mass positions by automatic
 //! differentiation, and the tests compare the two.
 
-use nalgebra::{Cholesky, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 use num_dual::{DualSVec64, jacobian};
 
+use crate::fast::{self, cholesky_solve_lower};
 use crate::geometry::{Geometry, Point, is_proper_ancestor};
 use crate::params::{Convention, ParamError, ParamWarning, Params};
 
@@ -91,10 +92,10 @@ pub struct Robot {
     convention: Convention,
     warnings: Vec<ParamWarning>,
     geometry: Geometry,
-    /// a_jk σx_j σx_k: coefficient of sin θ_j sin θ_k in M_jk.
-    a_sin: Matrix5,
-    /// a_jk σy_j σy_k: coefficient of cos θ_j cos θ_k in M_jk.
-    a_cos: Matrix5,
+    /// a_jk σx_j σx_k, column-major: coefficient of sin θ_j sin θ_k in M_jk.
+    a_sin: [f64; 25],
+    /// a_jk σy_j σy_k, column-major: coefficient of cos θ_j cos θ_k in M_jk.
+    a_cos: [f64; 25],
     /// b_j: G_j = b_j cos θ_j, V = Σ b_j sin θ_j.
     b: Vector5,
     /// l_j on the path ankle → swing ankle, 0 elsewhere: h(θ) = Σ_j foot_len_j e_j.
@@ -103,14 +104,10 @@ pub struct Robot {
     d_inv: Matrix5,
 }
 
+/// sin θ and cos θ of the five angles.
 #[inline]
-fn sin_cos(q: &Vector5) -> (Vector5, Vector5) {
-    let mut s = Vector5::zeros();
-    let mut c = Vector5::zeros();
-    for i in 0..5 {
-        (s[i], c[i]) = q[i].sin_cos();
-    }
-    (s, c)
+fn sin_cos(q: &Vector5) -> ([f64; 5], [f64; 5]) {
+    fast::sin_cos5(&(*q).into())
 }
 
 impl Robot {
@@ -134,8 +131,15 @@ impl Robot {
             translational + if j == k { params.inertia[j] } else { 0.0 }
         });
         let maps = geometry.maps;
-        let a_sin = Matrix5::from_fn(|j, k| a[(j, k)] * maps[j].x * maps[k].x);
-        let a_cos = Matrix5::from_fn(|j, k| a[(j, k)] * maps[j].y * maps[k].y);
+        // Column-major flat arrays: entry 5k + j is (j, k).
+        let a_sin = std::array::from_fn(|i| {
+            let (j, k) = (i % 5, i / 5);
+            a[(j, k)] * maps[j].x * maps[k].x
+        });
+        let a_cos = std::array::from_fn(|i| {
+            let (j, k) = (i % 5, i / 5);
+            a[(j, k)] * maps[j].y * maps[k].y
+        });
         let b = Vector5::from_fn(|j, _| {
             let moment: f64 = (0..5).map(|i| m[i] * c[(i, j)]).sum();
             params.gravity * maps[j].y * moment
@@ -200,14 +204,31 @@ impl Robot {
     }
 
     #[inline]
-    fn mass_matrix_sc(&self, s: &Vector5, c: &Vector5) -> Matrix5 {
-        Matrix5::from_fn(|j, k| self.a_sin[(j, k)] * s[j] * s[k] + self.a_cos[(j, k)] * c[j] * c[k])
+    fn mass_matrix_sc(&self, s: &[f64; 5], c: &[f64; 5]) -> Matrix5 {
+        // M = a_sin ∘ (s sᵀ) + a_cos ∘ (c cᵀ), column-major; symmetric by construction
+        // (a_sin, a_cos symmetric and s_j s_k = s_k s_j exactly).
+        let mut m = [0.0; 25];
+        for k in 0..5 {
+            for j in 0..5 {
+                let i = 5 * k + j;
+                m[i] = self.a_sin[i] * (s[j] * s[k]) + self.a_cos[i] * (c[j] * c[k]);
+            }
+        }
+        Matrix5::from_column_slice(&m)
     }
 
-    /// N_jk = ∂M_jk/∂θ_k (zero on the diagonal): C = N diag(θ̇), H = N θ̇².
+    /// N_jk = ∂M_jk/∂θ_k (zero on the diagonal, since a_sin_jj = a_cos_jj): C = N diag(θ̇),
+    /// H = N θ̇².
     #[inline]
-    fn mass_matrix_slopes(&self, s: &Vector5, c: &Vector5) -> Matrix5 {
-        Matrix5::from_fn(|j, k| self.a_sin[(j, k)] * s[j] * c[k] - self.a_cos[(j, k)] * c[j] * s[k])
+    fn mass_matrix_slopes(&self, s: &[f64; 5], c: &[f64; 5]) -> Matrix5 {
+        let mut n = [0.0; 25];
+        for k in 0..5 {
+            for j in 0..5 {
+                let i = 5 * k + j;
+                n[i] = self.a_sin[i] * (s[j] * c[k]) - self.a_cos[i] * (c[j] * s[k]);
+            }
+        }
+        Matrix5::from_column_slice(&n)
     }
 
     /// The Coriolis/centrifugal matrix from the Christoffel symbols of M:
@@ -309,8 +330,31 @@ impl Robot {
         Terms {
             m: self.mass_matrix_sc(&s, &c),
             h: self.mass_matrix_slopes(&s, &c) * dq.component_mul(dq),
-            g: self.b.component_mul(&c),
+            g: self.b.component_mul(&Vector5::from(c)),
         }
+    }
+
+    /// The hot path of [`Robot::forward_dynamics`]: the lower triangle of M (row-major,
+    /// `m[j][k]` for k ≤ j) and H + G, in one pass over the same sines and cosines.
+    #[inline]
+    fn lower_mass_matrix_and_bias(&self, q: &Vector5, dq: &Vector5) -> ([[f64; 5]; 5], [f64; 5]) {
+        let (s, c) = sin_cos(q);
+        let w: [f64; 5] = std::array::from_fn(|k| dq[k] * dq[k]);
+        let mut m = [[0.0; 5]; 5];
+        let mut bias = [0.0; 5];
+        for j in 0..5 {
+            let mut h = 0.0;
+            for k in 0..5 {
+                let i = 5 * k + j;
+                if k <= j {
+                    m[j][k] = self.a_sin[i] * (s[j] * s[k]) + self.a_cos[i] * (c[j] * c[k]);
+                }
+                // N_jk θ̇_k², the same expression as `mass_matrix_slopes` (exactly 0 for k = j)
+                h += (self.a_sin[i] * (s[j] * c[k]) - self.a_cos[i] * (c[j] * s[k])) * w[k];
+            }
+            bias[j] = h + self.b[j] * c[j];
+        }
+        (m, bias)
     }
 
     /// Forward dynamics of (3): θ̈ = M⁻¹(D_true U − H − G), solved by Cholesky.
@@ -320,11 +364,12 @@ impl Robot {
         dq: &Vector5,
         u: &Vector5,
     ) -> Result<Vector5, DynamicsError> {
-        let t = self.terms(q, dq);
-        let rhs = self.d * u - t.h - t.g;
-        let chol =
-            Cholesky::new(t.m).ok_or(DynamicsError::NotPositiveDefinite { theta: (*q).into() })?;
-        let ddq = chol.solve(&rhs);
+        let (m_lower, bias) = self.lower_mass_matrix_and_bias(q, dq);
+        let du = self.d * u;
+        let rhs = std::array::from_fn(|j| du[j] - bias[j]);
+        let ddq = cholesky_solve_lower(m_lower, rhs)
+            .map(Vector5::from)
+            .ok_or(DynamicsError::NotPositiveDefinite { theta: (*q).into() })?;
         if ddq.iter().all(|x| x.is_finite()) {
             Ok(ddq)
         } else {
