@@ -326,3 +326,78 @@ fn verify_rejects_an_unwritable_output_directory() {
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("--out"));
 }
+
+#[test]
+fn check_passes_on_the_blessed_baseline_and_fails_on_a_perturbed_one() {
+    let dir = scratch("gate");
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let d = repo.join("derivations/arous-boubaker-2014");
+    let d = d.to_str().unwrap();
+    // No baseline yet: a clear input error, nothing compared.
+    let none = fivelink(
+        &["verify", "--out", "r", "--derivations", d, "--check"],
+        &dir,
+    );
+    assert_input_error(&none, "--bless");
+    let bless = fivelink(
+        &["verify", "--out", "r", "--derivations", d, "--bless"],
+        &dir,
+    );
+    assert_eq!(
+        bless.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&bless.stderr)
+    );
+    let baseline = dir.join("r/baseline.json");
+    let blessed = std::fs::read_to_string(&baseline).unwrap();
+    assert_eq!(
+        blessed,
+        std::fs::read_to_string(dir.join("r/summary.json")).unwrap()
+    );
+    let pass = fivelink(
+        &["verify", "--out", "r", "--derivations", d, "--check"],
+        &dir,
+    );
+    assert_eq!(
+        pass.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&pass.stdout)
+    );
+
+    // Perturb one failing claim's residual by 10 % (beyond its 1e-4 tolerance), and flip one
+    // check's status: both must be reported and make --check exit 1.
+    let mut v: Value = serde_json::from_str(&blessed).unwrap();
+    let claim = v["claims"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .find(|c| c["status"] == "fails")
+        .expect("the paper has at least one failing claim");
+    let id = claim["id"].as_str().unwrap().to_string();
+    let r = claim["residual"].as_f64().unwrap();
+    claim["residual"] = serde_json::json!(r * 1.1);
+    v["checks"][0]["status"] = serde_json::json!("fail");
+    let check_id = v["checks"][0]["id"].as_str().unwrap().to_string();
+    std::fs::write(&baseline, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    let fail = fivelink(
+        &["verify", "--out", "r", "--derivations", d, "--check"],
+        &dir,
+    );
+    let text = String::from_utf8_lossy(&fail.stdout);
+    assert_eq!(fail.status.code(), Some(1), "{text}");
+    assert!(
+        text.contains(&id),
+        "the perturbed claim {id} is named: {text}"
+    );
+    assert!(
+        text.contains(&check_id),
+        "the flipped check {check_id} is named: {text}"
+    );
+    // --check never rewrites the baseline.
+    assert_eq!(
+        std::fs::read_to_string(&baseline).unwrap(),
+        serde_json::to_string_pretty(&v).unwrap()
+    );
+}
