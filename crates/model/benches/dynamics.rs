@@ -25,8 +25,9 @@ fn dynamics(c: &mut Criterion) {
     c.bench_function("std_sin_cos_x5", |b| {
         b.iter(|| black_box(&q).map(f64::sin_cos))
     });
+    let qa: [f64; 5] = q.into();
     c.bench_function("fast_sin_cos_x5", |b| {
-        b.iter(|| model::fast::sin_cos5(black_box(&q)))
+        b.iter(|| model::fast::sin_cos5(black_box(&qa)))
     });
     let m = robot.mass_matrix(&q);
     c.bench_function("fast_cholesky_solve", |b| {
