@@ -112,13 +112,18 @@ pub(crate) fn colour_bar(area: &Area, rect: Rect, scale: &ColourScale) -> Result
             false,
         )?;
     }
+    // The title sits just right of the widest tick label (within `rect`).
+    let widest = ax
+        .labels
+        .iter()
+        .map(|l| canvas::text_w(l, STYLE.tick_px))
+        .max()
+        .unwrap_or(0);
+    let x = (bar.x1 + u(12) + widest).min(rect.x1 - uf(STYLE.label_px * 1.2) as i32);
     text(
         area,
         &ax.title,
-        (
-            rect.x1 - uf(STYLE.label_px * 1.2) as i32,
-            (rect.y0 + rect.y1) / 2,
-        ),
+        (x, (rect.y0 + rect.y1) / 2),
         STYLE.label_px,
         (HPos::Center, VPos::Top),
         true,
