@@ -189,10 +189,15 @@ enum Consts {
 impl Kind {
     fn consts(self, l: f64) -> Consts {
         match self {
-            Kind::Exp { r } => Consts::Exp {
-                el2: em(2.0 * r, l),
-                qden: 1.0 + (-r * l).exp(),
-            },
+            Kind::Exp { r } => {
+                // em(2r, L) written exactly as `basis` writes em(2r, σ) at σ = L, so that
+                // ρ(L) = 1 holds to the last bit and θ1(t0) = θ10, θ1(tf) = θ1f exactly.
+                let e = (-r * l).exp();
+                Consts::Exp {
+                    el2: em(r, l) * (1.0 + e) * 0.5,
+                    qden: 1.0 + e,
+                }
+            }
             Kind::Osc { w } => Consts::Osc {
                 sl: l * sinc(w * l),
                 cl2: (0.5 * w * l).cos(),
@@ -209,8 +214,8 @@ impl Kind {
                 let (ms, mt) = (em(r, sigma), em(r, tau));
                 // em(2r, x) = em(r, x)(1 + e^{−rx})/2, since e^{−2y} − 1 = (e^{−y} − 1)(e^{−y} + 1).
                 Basis {
-                    rs: et * ms * (1.0 + es) * 0.5 / el2,
-                    rt: es * mt * (1.0 + et) * 0.5 / el2,
+                    rs: et * (ms * (1.0 + es) * 0.5) / el2,
+                    rt: es * (mt * (1.0 + et) * 0.5) / el2,
                     drs: et * (1.0 + es * es) / (-2.0 * el2),
                     drt: es * (1.0 + et * et) / (-2.0 * el2),
                     q: ms * mt / qden,
