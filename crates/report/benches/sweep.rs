@@ -3,7 +3,8 @@
 //!
 //! * `sweep_point/default` — [`report::sweep::evaluate`] with the sweep's [`PointOptions`]:
 //!   case value, reduce (14), closed form (15), foot metrics on θd(t), closed loop (17).
-//! * `sweep_point/per_step=1` — the same with one scan point per step (step ends only).
+//! * `sweep_point/per_step=4` — the same with gait's default scan density (4 dense-output
+//!   points per step instead of the sweep's 1) and 200 foot intervals instead of 100.
 //! * `parts/...` — the pieces, to see where the time goes: the closed form alone, the foot
 //!   scan alone, `gait::simulate_with` alone, and `dopri::integrate` of the same closed loop
 //!   without any post-processing (the floor set by the integrator).
@@ -34,15 +35,15 @@ fn main() {
     g.bench_function("default", |b| {
         b.iter(|| evaluate(black_box(&case), &names, vec![0, 0], values.clone(), &opts))
     });
-    let one = PointOptions {
+    let four = PointOptions {
         sim: SimOptions {
             samples: 0,
-            per_step: 1,
+            per_step: 4,
         },
-        ..opts
+        foot_intervals: 200,
     };
-    g.bench_function("per_step=1", |b| {
-        b.iter(|| evaluate(black_box(&case), &names, vec![0, 0], values.clone(), &one))
+    g.bench_function("per_step=4", |b| {
+        b.iter(|| evaluate(black_box(&case), &names, vec![0, 0], values.clone(), &four))
     });
     g.finish();
 
