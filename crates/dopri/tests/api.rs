@@ -326,6 +326,17 @@ fn ode45_uses_matlab_defaults_and_names() {
         ode45(osc, &[0.0], &[1.0, 0.0], &Ode45Options::default()),
         Err(Error::InvalidOptions(_))
     ));
+    // ode45's Events option: stop at the first zero of y (t = π/2).
+    let mut ev = [Event::new(|_t, y: &[f64; 2]| y[0]).terminal(true)];
+    let stopped = ode45_with_events(
+        osc,
+        &[0.0, 10.0],
+        &[1.0, 0.0],
+        &Ode45Options::default().rel_tol(1e-10).abs_tol(1e-10),
+        &mut ev,
+    )
+    .unwrap();
+    assert!((stopped.last().0 - FRAC_PI_2).abs() < 1e-8);
 }
 
 #[test]
