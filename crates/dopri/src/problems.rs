@@ -423,3 +423,29 @@ pub fn run(name: &str, popts: &ProblemOptions, opts: &Options) -> Result<Run, Er
         ))),
     }
 }
+
+/// The Arenstorf orbit ending at `tf` (default one period); see [`Arenstorf`].
+pub fn arenstorf(tf: Option<f64>) -> Result<Arenstorf, Error> {
+    Arenstorf::new(tf)
+}
+
+/// Van der Pol with `eps` (default 0.003) up to `tf` (default 2); see [`VanDerPol`].
+pub fn vdp(eps: Option<f64>, tf: Option<f64>) -> Result<VanDerPol, Error> {
+    VanDerPol::new(eps, tf)
+}
+
+/// `y' = −50 (y − cos t)` up to `tf` (default 1.5); see [`CosineDecay`].
+pub fn cosine_decay(tf: Option<f64>) -> Result<CosineDecay, Error> {
+    CosineDecay::new(tf)
+}
+
+/// The harmonic oscillator up to `tf` (default 10); see [`Harmonic`].
+pub fn harmonic(tf: Option<f64>) -> Result<Harmonic, Error> {
+    Harmonic::new(tf)
+}
+
+/// The DETEST D two-body problem with eccentricity `ecc` (default 0.5) up to `tf`
+/// (default 20); see [`Kepler`].
+pub fn kepler(ecc: Option<f64>, tf: Option<f64>) -> Result<Kepler, Error> {
+    Kepler::new(ecc, tf)
+}
