@@ -610,12 +610,19 @@ fn csv_field(s: &str) -> String {
     }
 }
 
+/// A number in its shortest round-trip form, with an exponent when very large or small
+/// (`1e-300`, `2.9e-9`, `0.5`, `1.0`): Rust's `Debug` form of f64.
+fn num(x: f64) -> String {
+    format!("{x:?}")
+}
+
 fn opt(v: Option<f64>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
+    v.map(num).unwrap_or_default()
 }
 
 /// The results as CSV: header = the varied keys, every [`Metric`] name, `regime`, `failure`;
-/// one row per point in grid order. Numbers are written in Rust's shortest round-trip form; a
+/// one row per point in grid order. Numbers are written in Rust's shortest round-trip form
+/// (`Debug`, so `1e-300` rather than 300 zeros); a
 /// missing value is an empty field; `failure` is quoted when it holds a comma.
 pub fn to_csv(grid: &Grid, results: &[PointResult]) -> String {
     let mut out = String::new();
@@ -626,7 +633,7 @@ pub fn to_csv(grid: &Grid, results: &[PointResult]) -> String {
     out.push_str(&header.join(","));
     out.push('\n');
     for r in results {
-        let mut row: Vec<String> = r.values.iter().map(f64::to_string).collect();
+        let mut row: Vec<String> = r.values.iter().copied().map(num).collect();
         row.extend(Metric::ALL.iter().map(|m| opt(m.of(r))));
         row.push(r.regime.map(|g| g.name().to_owned()).unwrap_or_default());
         row.push(r.failure.as_deref().map(csv_field).unwrap_or_default());
@@ -819,6 +826,28 @@ mod tests {
         assert_eq!(c.gait.tf.to_bits(), 3.0f64.to_bits());
         let e = apply(&case(), &["gait.t0", "gait.tf"], &[3.0, 2.0]).unwrap_err();
         assert!(e.contains("gait.tf"), "{e}");
+    }
+
+    #[test]
+    fn an_integrator_failure_keeps_the_closed_form_metrics() {
+        // rtol = atol = 1e-300 is a valid case (both in (0, 1)) that no step size can meet:
+        // the integrator gives up, the closed form (15) was already solved.
+        let names = ["solver.rtol", "solver.atol"];
+        let r = evaluate(
+            &case(),
+            &names,
+            vec![0, 0],
+            vec![1e-300, 1e-300],
+            &PointOptions::default(),
+        );
+        assert!(
+            r.failure
+                .as_deref()
+                .is_some_and(|f| f.contains("closed loop")),
+            "{r:?}"
+        );
+        assert!(r.regime.is_some() && r.min_foot_height.is_some() && r.step_length.is_some());
+        assert!(r.max_abs_u1.is_none() && r.max_tracking_error.is_none());
     }
 
     #[test]
