@@ -12,7 +12,7 @@ const SAMPLES_PER_STEP: usize = 8;
 impl ClosedForm {
     /// Integrates (14) with dopri from θ1(t0) = θ10 and the closed-form θ̇1(t0) over [t0, tf]
     /// at rtol = `rtol`, atol = `atol`, and returns the largest |θ1,ode(t) − θ1(t)|, sampled on
-    /// every step end and [`SAMPLES_PER_STEP`] − 1 interior points of each step (dense output).
+    /// every step end and 7 interior points of each step (dense output).
     ///
     /// The deviation is the integrator's global error, amplified by the growth of the
     /// homogeneous solutions: about e^{r (tf − t0)} in the exponential regime, so it is only

@@ -1,10 +1,10 @@
 //! The linearization (4) about θeq: ẋ = A x + B v with x = (θ − θeq, θ̇), and its eigenvalues,
 //! open loop and with the PD feedback of the computed-torque law (17) (eigen-analysis by faer).
 //!
-//! A = [[0, I], [−M_eq⁻¹ P, 0]], B = [[0], [M_eq⁻¹ D_true]], M_eq = M(θeq), P = ∂G/∂θ(θeq).
+//! `A = [[0, I], [−M_eq⁻¹ P, 0]]`, `B = [[0], [M_eq⁻¹ D_true]]`, M_eq = M(θeq), P = ∂G/∂θ(θeq).
 //! (The paper writes J⁻¹ for M_eq⁻¹.)
 //! The law (17) with θd ≡ θeq, linearized about θeq, is D_true δU = P δθ − M_eq(Kp δθ + Kv δθ̇),
-//! so A_cl = A + B K with K = D_true⁻¹ [P − M_eq Kp, −M_eq Kv]; exactly, A_cl = [[0, I], [−Kp, −Kv]]
+//! so A_cl = A + B K with `K = D_true⁻¹ [P − M_eq Kp, −M_eq Kv]`; exactly, `A_cl = [[0, I], [−Kp, −Kv]]`
 //! and its eigenvalues are the roots of s² + kv,i s + kp,i. The code builds A + B K from the
 //! model's matrices rather than typing in the result, so the test against the PD roots checks
 //! the chain.

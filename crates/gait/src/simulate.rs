@@ -12,7 +12,7 @@
 //!
 //! Maxima over the step (torques, tracking error) are taken on the dense output at every step
 //! end and [`SimOptions::per_step`] − 1 interior points per step; each max|U_i| is then refined
-//! by a golden-section search around its best sample. The energy balance is evaluated on the
+//! by successive parabolic interpolation around its best sample. The energy balance is evaluated on the
 //! integrator's states at every step end (between them the dense output's own interpolation
 //! error would be measured, not the model's).
 
@@ -104,11 +104,11 @@ pub struct SimOptions {
 }
 
 impl Default for SimOptions {
-    /// 201 series samples, 4 scan points per step.
+    /// 201 series samples, 2 scan points per step (step end and midpoint).
     fn default() -> Self {
         SimOptions {
             samples: 201,
-            per_step: 4,
+            per_step: 2,
         }
     }
 }
@@ -198,30 +198,46 @@ fn split(y: &Y) -> (Vector5, Vector5) {
     )
 }
 
-/// Golden-section search for the maximum of `f` on [a, b] (f unimodal there); returns (t, f(t)).
-fn golden_max(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
-    let mut c = b - INV_PHI * (b - a);
-    let mut d = a + INV_PHI * (b - a);
-    let (mut fc, mut fd) = (f(c), f(d));
-    // 30 reductions shrink the bracket by 0.618^30 ≈ 5e-7; |U| is quadratic at an interior
-    // maximum, so the value is then exact to far below the integrator's tolerance.
-    for _ in 0..30 {
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - INV_PHI * (b - a);
-            fc = f(c);
+/// Refines an interior maximum of `f` bracketed by a < b < c with f(b) ≥ f(a), f(c) by
+/// successive parabolic interpolation (each step keeps the bracket); returns (t, f(t)).
+///
+/// Near a smooth maximum f ≈ f* − κ(t − t*)²/2, so one parabola through three samples of
+/// spacing h already gives f* to O(h⁴) (the cubic term); a few more steps reach rounding
+/// level, and at most 8 evaluations are spent.
+fn parabolic_max(
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    (mut c, mut fc): (f64, f64),
+    f: impl Fn(f64) -> f64,
+) -> (f64, f64) {
+    for _ in 0..8 {
+        let (p, q) = ((b - a) * (fb - fc), (b - c) * (fb - fa));
+        let den = p - q;
+        if den == 0.0 || !den.is_finite() {
+            break;
+        }
+        let x = b - 0.5 * ((b - a) * p - (b - c) * q) / den;
+        if !(x > a && x < c) || (x - b).abs() <= 1e-12 * (c - a) {
+            break;
+        }
+        let fx = f(x);
+        if fx > fb {
+            if x < b {
+                (c, fc) = (b, fb);
+            } else {
+                (a, fa) = (b, fb);
+            }
+            (b, fb) = (x, fx);
+        } else if x < b {
+            (a, fa) = (x, fx);
         } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + INV_PHI * (b - a);
-            fd = f(d);
+            (c, fc) = (x, fx);
+        }
+        if c - a <= 1e-10 * (1.0 + b.abs()) {
+            break;
         }
     }
-    if fc > fd { (c, fc) } else { (d, fd) }
+    (b, fb)
 }
 
 /// Runs the closed loop of a case with [`SimOptions::default`]: reduce, solve (15), simulate (17).
@@ -287,51 +303,54 @@ pub fn simulate_with(case: &Case, opts: &SimOptions) -> Result<Simulation, GaitE
     let e0 = robot.kinetic_energy(&q0, &dqd0) + robot.potential_energy(&q0);
     let v0 = robot.potential_energy(&q0);
 
-    // Scan grid: every step end and per_step − 1 interior points per step.
+    // Scan grid: every step end (the integrator's own states) and per_step − 1 dense-output
+    // points inside each step.
     let per_step = opts.per_step.max(1);
-    let times = sol.times();
-    let mut grid = Vec::with_capacity(times.len() * per_step);
-    for w in times.windows(2) {
-        for j in 0..per_step {
-            grid.push(w[0] + (w[1] - w[0]) * (j as f64) / (per_step as f64));
+    let (times, states) = (sol.times(), sol.states());
+    let mut grid: Vec<(f64, Vector5)> = Vec::with_capacity(times.len() * per_step);
+    let mut max_err = 0.0_f64;
+    let mut scan = |t: f64, y: &Y| {
+        let (q, dq) = split(y);
+        let (u, qd) = ctl.torque_and_desired(t, &q, &dq);
+        max_err = max_err.max((q - qd).amax());
+        grid.push((t, u.abs()));
+    };
+    for (k, w) in times.windows(2).enumerate() {
+        scan(w[0], &states[k]);
+        for j in 1..per_step {
+            let t = w[0] + (w[1] - w[0]) * (j as f64) / (per_step as f64);
+            scan(t, &sol.eval(t));
         }
     }
-    grid.push(tf);
+    let (t_end, y_end) = sol.last();
+    scan(t_end, y_end);
 
-    let mut best_u = [(0.0_f64, t0, 0usize); 5];
-    let mut max_err = 0.0_f64;
+    // The energy balance on the integrator's own states (every step end).
     let mut bal = 0.0_f64;
     let mut scale = 0.0_f64;
-    for (k, &t) in grid.iter().enumerate() {
-        let y = sol.eval(t);
-        let (q, dq) = split(&y);
-        let (u, qd) = ctl.torque_and_desired(t, &q, &dq);
-        for i in 0..5 {
-            if u[i].abs() > best_u[i].0 {
-                best_u[i] = (u[i].abs(), t, k);
-            }
-        }
-        max_err = max_err.max((q - qd).amax());
-    }
-    // The energy balance on the integrator's own states (every step end).
-    for (y, _) in sol.states().iter().zip(times) {
+    for y in states {
         let (q, dq) = split(y);
         let kin = robot.kinetic_energy(&q, &dq);
         let pot = robot.potential_energy(&q);
         bal = bal.max((kin + pot - e0 - y[10]).abs());
         scale = scale.max(y[10].abs()).max(kin).max((pot - v0).abs());
     }
+
     let mut max_abs_u = [0.0; 5];
     let mut max_abs_u_time = [t0; 5];
     for i in 0..5 {
-        let (v, t, k) = best_u[i];
-        let (a, b) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
-        let (tr, vr) = if b > a {
-            golden_max(a, b, |s| torque_at(s)[i].abs())
+        let k = (0..grid.len())
+            .max_by(|&a, &b| grid[a].1[i].total_cmp(&grid[b].1[i]))
+            .unwrap_or(0);
+        let (t, v) = (grid[k].0, grid[k].1[i]);
+        (max_abs_u_time[i], max_abs_u[i]) = if k > 0 && k + 1 < grid.len() {
+            let at = |j: usize| (grid[j].0, grid[j].1[i]);
+            let (tr, vr) = parabolic_max(at(k - 1), at(k), at(k + 1), |s| torque_at(s)[i].abs());
+            if vr > v { (tr, vr) } else { (t, v) }
         } else {
+            // At t0 or tf and larger than its neighbour: the maximum is the end point.
             (t, v)
         };
-        (max_abs_u[i], max_abs_u_time[i]) = if vr > v { (vr, tr) } else { (v, t) };
     }
 
     let mut series = Series::default();

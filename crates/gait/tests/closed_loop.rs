@@ -88,6 +88,29 @@ fn max_abs_u_is_located_on_the_true_maximum() {
 }
 
 #[test]
+fn max_abs_u_does_not_depend_on_the_scan_density() {
+    let case = Case::default();
+    let at = |per_step| {
+        simulate_with(
+            &case,
+            &SimOptions {
+                samples: 0,
+                per_step,
+            },
+        )
+        .unwrap()
+        .report
+        .max_abs_u
+    };
+    let (coarse, fine) = (at(1), at(8));
+    for (c, f) in coarse.iter().zip(&fine) {
+        // Parabolic refinement converges to the same maximum of the same dense output from
+        // either grid (differences are rounding and the 1e-10 stopping width): 1e-9 relative.
+        assert!((c - f).abs() <= 1e-9 * f, "{c} vs {f}");
+    }
+}
+
+#[test]
 fn energy_balance_closes_to_the_integrator_tolerance() {
     for mut case in cases() {
         case.control.initial_offset = [0.02, -0.01, 0.03, -0.02, 0.01];
