@@ -150,7 +150,7 @@ mod tests {
     use crate::{Convention, Params};
 
     #[test]
-    fn kinetic_energy_of_a_pure_torso_spin_is_half_i_omega_squared_plus_com_motion() {
+    fn torso_spin_about_the_hip_has_parallel_axis_kinetic_energy() {
         // Only θ3 moves: the torso rotates about the fixed hip, T = ½ (m3 k3² + I3) θ̇3²
         // (parallel-axis theorem), independent of the convention.
         for convention in Convention::ALL {

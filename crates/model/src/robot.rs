@@ -420,6 +420,7 @@ mod tests {
     fn torque_maps_are_integer_unit_triangular_and_differ_between_conventions() {
         let (p, h) = (robot(Convention::Printed), robot(Convention::Hanging));
         for r in [&p, &h] {
+            // Forward-mode AD of ±θ + const gives the ±1/0 slopes exactly: compare exactly.
             let d = r.torque_map();
             assert!(
                 d.iter()
