@@ -6,7 +6,7 @@
 //! * `sweep_point/per_step=4` — the same with gait's default scan density (4 dense-output
 //!   points per step instead of the sweep's 1) and 200 foot intervals instead of 100.
 //! * `parts/...` — the pieces, to see where the time goes: the closed form alone, the foot
-//!   scan alone, `gait::simulate_with` alone, and `dopri::integrate` of the same closed loop
+//!   scan alone, setting the two values and building the robot, `gait::simulate_with` alone, and `dopri::integrate` of the same closed loop
 //!   without any post-processing (the floor set by the integrator).
 //!
 //! Run: `cargo bench -p report --bench sweep`
@@ -49,6 +49,12 @@ fn main() {
 
     let robot = case.robot().expect("default robot");
     let mut g = crit.benchmark_group("parts");
+    g.bench_function("apply+robot", |b| {
+        b.iter(|| {
+            let c = report::sweep::apply(black_box(&case), &names, &values).expect("valid");
+            c.robot().expect("robot")
+        })
+    });
     g.bench_function("reduce+closed_form", |b| {
         b.iter(|| {
             let red = gait::reduce(&robot, black_box(&case.gait)).expect("reduce");
