@@ -49,7 +49,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
 
     let bar = if stderr_is_terminal() {
         let style = ProgressStyle::with_template(
-            "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} points ({per_sec}, eta {eta})",
+            "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} points (eta {eta})",
         )
         .unwrap_or_else(|_| ProgressStyle::default_bar());
         ProgressBar::new(grid.len() as u64).with_style(style)
@@ -87,7 +87,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         let shape: Vec<String> = grid.vary.iter().map(|v| v.n.to_string()).collect();
         let names: Vec<&str> = grid.vary.iter().map(|v| v.name.as_str()).collect();
         println!(
-            "sweep: {} points ({} over {}) at rtol = {:e}, atol = {:e}",
+            "sweep: {} points ({} over {}) at the case's rtol = {:e}, atol = {:e}",
             results.len(),
             shape.join(" × "),
             names.join(", "),
