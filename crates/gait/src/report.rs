@@ -43,8 +43,13 @@ pub struct ReduceReport {
     pub c3: Option<f64>,
     /// [t, θ1(t)] at 11 equally spaced times t0..tf inclusive.
     pub theta1: Vec<[f64; 2]>,
-    /// max over [t0, tf] of |θ1,ode − θ1| with dopri at rtol = atol = 1e-11.
+    /// max over [t0, tf] of |θ1,ode − θ1| with dopri at rtol = atol = 1e-11 (infinite, JSON
+    /// `null`, when the integration itself failed; then `ode_error` says why).
     pub ode_max_deviation: f64,
+    /// Why the cross-check integration failed, if it did (the closed form is still valid: for
+    /// large r (tf − t0) the forward integration of (14) blows up, not the closed form).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ode_error: Option<String>,
     /// r1 = +r, r2 = −r of (15) (exponential regime only).
     pub r1: Option<f64>,
     /// r2 = −r (exponential regime only).
@@ -65,9 +70,14 @@ pub struct ReduceReport {
 
 impl ReduceReport {
     /// Assembles the report from a reduced model and its solution (runs the ODE check).
-    pub fn new(case: &Case, red: &Reduced, cf: &ClosedForm) -> Result<ReduceReport, GaitError> {
+    pub fn new(case: &Case, red: &Reduced, cf: &ClosedForm) -> ReduceReport {
         let c = cf.coefficients();
-        Ok(ReduceReport {
+        let (ode_max_deviation, ode_error) =
+            match cf.ode_max_deviation(ODE_CHECK_TOL, ODE_CHECK_TOL) {
+                Ok(d) => (d, None),
+                Err(e) => (f64::INFINITY, Some(e.to_string())),
+            };
+        ReduceReport {
             m1: red.m1,
             h1: red.h1,
             k: red.k,
@@ -79,7 +89,8 @@ impl ReduceReport {
             c2: c.c2,
             c3: c.c3,
             theta1: cf.samples(11),
-            ode_max_deviation: cf.ode_max_deviation(ODE_CHECK_TOL, ODE_CHECK_TOL)?,
+            ode_max_deviation,
+            ode_error,
             r1: c.r1,
             r2: c.r2,
             f_gravity: red.f_gravity,
@@ -88,7 +99,7 @@ impl ReduceReport {
             weights: red.weights.into(),
             torque_row: red.torque_row.into(),
             reading: case.reading().label(),
-        })
+        }
     }
 }
 
@@ -99,5 +110,5 @@ pub fn reduce_report(case: &Case) -> Result<ReduceReport, GaitError> {
     let robot = case.robot()?;
     let red = reduce(&robot, &case.gait)?;
     let cf = ClosedForm::solve(&red, &case.gait)?;
-    ReduceReport::new(case, &red, &cf)
+    Ok(ReduceReport::new(case, &red, &cf))
 }

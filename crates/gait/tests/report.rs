@@ -61,3 +61,28 @@ fn simulation_report_has_the_design_keys() {
     }
     assert_eq!(obj["max_abs_u"].as_array().unwrap().len(), 5);
 }
+
+#[test]
+fn reduce_report_survives_a_cross_check_that_blows_up() {
+    // g = 1e6 m/s² makes r ≈ 800 /s: the closed form is fine, but integrating (14) forward
+    // amplifies the initial rounding by e^{800}, which overflows.
+    let mut case = Case::default();
+    case.set("robot.gravity", 1e6).unwrap();
+    let rep = reduce_report(&case).unwrap();
+    assert!(
+        rep.r * (case.gait.tf - case.gait.t0) > 700.0,
+        "r = {}",
+        rep.r
+    );
+    assert!(
+        rep.theta1
+            .iter()
+            .all(|[t, th]| t.is_finite() && th.is_finite())
+    );
+    assert!((rep.theta1[0][1] - case.gait.theta10).abs() < 1e-14);
+    assert!((rep.theta1[10][1] - case.gait.theta1f).abs() < 1e-14);
+    assert!(
+        rep.ode_error.is_some() || rep.ode_max_deviation > 1.0,
+        "{rep:?}"
+    );
+}
