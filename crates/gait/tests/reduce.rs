@@ -193,3 +193,71 @@ fn the_periodic_forcing_is_odd_in_the_swing_sign() {
         );
     }
 }
+
+/// The coefficients of (14) as explicit double sums over the automatic-differentiation ground
+/// truth of the model (`model::ad`: M and ∂G/∂θ from derivatives of T and V), an evaluation
+/// path independent of the closed-form M, G and ∂G/∂θ that `reduce` uses.
+#[test]
+fn coefficients_match_explicit_sums_over_the_ad_model() {
+    for reading in Reading::all() {
+        for alpha in [0.3, -0.4] {
+            let mut case = Case::default().with_reading(&reading);
+            case.gait.alpha = alpha;
+            let robot = case.robot().unwrap();
+            let red = reduce(&robot, &case.gait).unwrap();
+            let q0 = theta_eq();
+            let (m, p, g) = (
+                model::ad::mass_matrix(&robot, &q0),
+                model::ad::gravity_jacobian(&robot, &q0),
+                model::ad::gravity(&robot, &q0),
+            );
+            let w = weights(&robot, case.gait.projection);
+            let s = case.gait.swing_sign;
+            let a = [1.0, 1.0, 0.0, 1.0, 1.0];
+            let d0 = [0.0, 0.0, FRAC_PI_2, alpha, s / 2.0];
+            let omega = 2.0 * PI / case.gait.period;
+            let (mut m1, mut h1, mut k, mut fg, mut fi, mut m2) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            for i in 0..5 {
+                k += w[i] * g[i];
+                m2 += w[i] * m[(i, 4)];
+                fg += w[i] * p[(i, 4)] * (-s / 2.0);
+                fi += -omega * omega * w[i] * m[(i, 4)] * (-s / 2.0);
+                for j in 0..5 {
+                    m1 += w[i] * m[(i, j)] * a[j];
+                    h1 += w[i] * p[(i, j)] * a[j];
+                    k += w[i] * p[(i, j)] * (d0[j] - FRAC_PI_2);
+                }
+            }
+            // AD and the closed-form model agree to ~1e-14 relative (rounding in different
+            // orders); sums of ≤ 25 terms of size ≤ 10³ keep that: 1e-12 relative to the
+            // largest term.
+            let close = |x: f64, y: f64, size: f64| (x - y).abs() <= 1e-12 * size.max(1.0);
+            let tag = format!("{reading}, α = {alpha}");
+            assert!(
+                close(red.m1, m1, m.amax() * 5.0),
+                "M1 {tag}: {} vs {m1}",
+                red.m1
+            );
+            assert!(
+                close(red.h1, h1, p.amax() * 5.0),
+                "H1 {tag}: {} vs {h1}",
+                red.h1
+            );
+            assert!(
+                close(red.k, k, p.amax() * 10.0),
+                "K {tag}: {} vs {k}",
+                red.k
+            );
+            assert!(close(red.f_gravity, fg, p.amax()), "f_gravity {tag}");
+            assert!(
+                close(red.f_inertia, fi, omega * omega * m.amax()),
+                "f_inertia {tag}"
+            );
+            assert!(
+                close(red.f, fg + fi, omega * omega * m.amax() + p.amax()),
+                "F {tag}"
+            );
+            assert!(close(red.m2, m2, m.amax()), "M2 {tag}");
+        }
+    }
+}
