@@ -4,7 +4,12 @@
 //!
 //! * [`case`] — the case file ([`Case`], [`Reading`]).
 //! * [`reduce()`] — (4) + (5)–(9) → (14), computed from the model's M(θeq), ∂G/∂θ(θeq), D_true.
-//! * [`ClosedForm`] — θ1(t), θ̇1(t), θ̈1(t) of (14) with θ1(t0) = θ10, θ1(tf) = θ1f.
+//! * [`ClosedForm`] — θ1(t), θ̇1(t), θ̈1(t) of (14) with θ1(t0) = θ10, θ1(tf) = θ1f, in every
+//!   [`Regime`], numerically stable; [`ClosedForm::ode_max_deviation`] checks it with dopri.
+//! * [`desired`] — θd, θ̇d, θ̈d from (6)–(9).
+//! * [`simulate()`] — the computed-torque law (17) on the full nonlinear model (3).
+//! * [`linear`] — A and B of (4) and their eigenvalues, open loop and closed loop (faer).
+//! * [`reduce_report`] / [`SimulationReport`] — what the CLI prints (DESIGN.md JSON keys).
 //!
 //! Array indices are 0-based: joint i of the paper is index i − 1.
 
