@@ -131,6 +131,10 @@ pub struct PrintedModel<'a> {
     env: Vec<f64>,
     th: [usize; 5],
     dth: [usize; 5],
+    // Claim ids, formatted once: the passive run evaluates them thousands of times.
+    m_ids: [[String; 5]; 5],
+    h_ids: [[String; 5]; 5],
+    g_ids: [String; 5],
 }
 
 impl<'a> PrintedModel<'a> {
@@ -158,6 +162,9 @@ impl<'a> PrintedModel<'a> {
             env,
             th,
             dth,
+            m_ids: std::array::from_fn(|i| std::array::from_fn(|j| format!("M{}{}", i + 1, j + 1))),
+            h_ids: std::array::from_fn(|i| std::array::from_fn(|j| format!("h{}{}", i + 1, j + 1))),
+            g_ids: std::array::from_fn(|i| format!("G{}", i + 1)),
         })
     }
 
@@ -178,7 +185,7 @@ impl<'a> PrintedModel<'a> {
     /// "J35", are whatever the ledger transcribed; a missing entry is 0 as the paper says).
     pub fn mass_matrix(&mut self, q: &Vector5) -> Matrix5 {
         self.set(q, &Vector5::zeros());
-        Matrix5::from_fn(|i, j| self.scalar(&format!("M{}{}", i + 1, j + 1)).unwrap_or(0.0))
+        Matrix5::from_fn(|i, j| self.scalar(&self.m_ids[i][j]).unwrap_or(0.0))
     }
 
     /// The printed H(θ, θ̇) read as H_i = Σ_j h_ij θ̇_j².
@@ -186,9 +193,7 @@ impl<'a> PrintedModel<'a> {
         self.set(q, dq);
         Vector5::from_fn(|i, _| {
             (0..5)
-                .map(|j| {
-                    self.scalar(&format!("h{}{}", i + 1, j + 1)).unwrap_or(0.0) * dq[j] * dq[j]
-                })
+                .map(|j| self.scalar(&self.h_ids[i][j]).unwrap_or(0.0) * dq[j] * dq[j])
                 .sum()
         })
     }
@@ -196,7 +201,7 @@ impl<'a> PrintedModel<'a> {
     /// The printed G(θ).
     pub fn gravity(&mut self, q: &Vector5) -> Vector5 {
         self.set(q, &Vector5::zeros());
-        Vector5::from_fn(|i, _| self.scalar(&format!("G{}", i + 1)).unwrap_or(f64::NAN))
+        Vector5::from_fn(|i, _| self.scalar(&self.g_ids[i]).unwrap_or(f64::NAN))
     }
 }
 
@@ -244,8 +249,13 @@ pub fn energy_figure(
     let (mut printed_t, mut printed) = (None, None);
     if let (Some(robot), Some(mut pm)) = (&robot, PrintedModel::new(ledger, case)) {
         // The printed model may blow up: integrate in short chunks and keep every chunk that
-        // was integrated before it did.
+        // was integrated before it did, within a budget of steps (near the blow-up the steps
+        // shrink without bound, and the figure only needs to show that it diverges).
         let (mut tt, mut ee) = (Vec::new(), Vec::new());
+        let mut budget: usize = 3_000;
+        // Its energy error is of order 1e3 J: rtol = atol = 1e-6 keeps the integrator's share
+        // (≈ 1e-6 J) far below it at a tenth of the cost of the derived run's 1e-10.
+        let printed_opts = Options::default().rtol(1e-6).atol(1e-6).dense(false);
         let mut y = y0;
         let chunks = t.windows(2);
         for w in chunks {
@@ -262,15 +272,11 @@ pub fn energy_figure(
                 dy.fixed_rows_mut::<5>(0).copy_from(&dq);
                 dy.fixed_rows_mut::<5>(5).copy_from(&ddq);
             };
-            let Ok(sol) = integrate(
-                f,
-                w[0],
-                &y,
-                w[1],
-                &opts.clone().dense(false).max_steps(2_000),
-            ) else {
+            let Ok(sol) = integrate(f, w[0], &y, w[1], &printed_opts.clone().max_steps(budget))
+            else {
                 break;
             };
+            budget = budget.saturating_sub(sol.stats().nstep);
             y = *sol.last().1;
             let (q, dq) = split(&y);
             let e = 0.5 * dq.dot(&(pm.mass_matrix(&q) * dq)) + robot.potential_energy(&q);

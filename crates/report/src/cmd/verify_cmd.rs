@@ -119,17 +119,16 @@ pub fn compute(case: &gait::Case, ledger: &ledger::Ledger) -> Result<Outcome, Cl
         })
         .collect();
 
-    let mut sections: Vec<(String, Value)> = Vec::new();
-    sections.push(("paper".into(), json!("Arous & Boubaker (2014), Gait trajectory generation for a five link bipedal robot based on a reduced dynamical model")));
-    sections.push(("reading".into(), json!(case.reading().label())));
-    sections.push((
-        "case".into(),
-        serde_json::to_value(case_json(case)).unwrap_or(Value::Null),
-    ));
-    sections.push((
-        "reduced".into(),
-        serde_json::to_value(&reduce).unwrap_or(Value::Null),
-    ));
+    let paper = "Arous & Boubaker (2014), Gait trajectory generation for a five link bipedal robot based on a reduced dynamical model";
+    let mut sections: Vec<(String, Value)> = vec![
+        ("paper".into(), json!(paper)),
+        ("reading".into(), json!(case.reading().label())),
+        ("case".into(), case_json(case)),
+        (
+            "reduced".into(),
+            serde_json::to_value(&reduce).unwrap_or(Value::Null),
+        ),
+    ];
     if let Some(sim) = &sim {
         sections.push((
             "closed_loop".into(),
@@ -332,12 +331,19 @@ fn describe_check(id: &str) -> &'static str {
 }
 
 /// Assemble the report document from the outcome.
-pub fn document(case: &gait::Case, out: &Outcome, notes: Vec<String>) -> ReportInput {
+/// The tables use the summary as rounded for summary.json, so REPORT.md and index.html are as
+/// deterministic as summary.json itself (noise-level residuals do not leak their last digits).
+pub fn document(
+    case: &gait::Case,
+    out: &Outcome,
+    rounded: &Summary,
+    notes: Vec<String>,
+) -> ReportInput {
     let claims = out
         .ledger
         .claims
         .iter()
-        .zip(&out.summary.claims)
+        .zip(&rounded.claims)
         .map(|(c, row)| {
             let mut why = Vec::new();
             if c.status == ledger::Status::Fails {
@@ -395,8 +401,7 @@ pub fn document(case: &gait::Case, out: &Outcome, notes: Vec<String>) -> ReportI
         limit: Some(p.limit),
         ok: p.status == ledger::Status::Holds,
     }));
-    let checks = out
-        .summary
+    let checks = rounded
         .checks
         .iter()
         .map(|c| CheckLine {
@@ -487,7 +492,7 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
             .iter()
             .map(|e| format!("Figure not drawn: {e}")),
     );
-    let doc = document(&case, &out, notes);
+    let doc = document(&case, &out, &out.summary.rounded(&fmt), notes);
 
     let mut files: Vec<(String, Vec<u8>)> = vec![
         ("summary.json".into(), summary_text.clone().into_bytes()),
