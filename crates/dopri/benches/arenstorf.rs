@@ -3,7 +3,8 @@
 //!
 //! Both start from Hairer's `HINIT` step. Before timing, the accepted and rejected step
 //! counts are asserted equal, so both do the same work. After criterion's measurements the
-//! bench prints the ratio of median times (ours / ode_solvers'); the target is ≤ 0.8.
+//! bench prints the ratio of interleaved minimum and median times (ours / ode_solvers');
+//! the target is ≤ 0.8.
 //!
 //! Run: `cargo bench -p dopri --bench arenstorf`
 
@@ -75,18 +76,6 @@ fn theirs(p: &Arenstorf) -> (usize, usize, f64) {
     (s.accepted_steps as usize, s.rejected_steps as usize, y)
 }
 
-fn median_time(mut run: impl FnMut(), reps: usize) -> f64 {
-    let mut ts: Vec<f64> = (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            run();
-            t.elapsed().as_secs_f64()
-        })
-        .collect();
-    ts.sort_by(f64::total_cmp);
-    ts[reps / 2]
-}
-
 fn main() {
     let p = Arenstorf::default();
     let opts = Options::default().rtol(TOL).atol(TOL).dense(false);
@@ -109,32 +98,30 @@ fn main() {
     g.bench_function("ode_solvers", |b| b.iter(|| theirs(black_box(&p))));
     g.finish();
 
-    // Side-by-side ratio from interleaved medians (criterion's own figures are above).
-    let reps = 301;
-    let mut t_ours = Vec::new();
-    let mut t_theirs = Vec::new();
-    for _ in 0..5 {
-        t_ours.push(median_time(
-            || {
-                black_box(ours(&p, &opts));
-            },
-            reps,
-        ));
-        t_theirs.push(median_time(
-            || {
-                black_box(theirs(&p));
-            },
-            reps,
-        ));
+    // Side-by-side ratio from interleaved runs: on a shared machine the minimum over many
+    // runs estimates the undisturbed time best; the median is printed too.
+    let reps = 4000;
+    let (mut t_ours, mut t_theirs) = (Vec::with_capacity(reps), Vec::with_capacity(reps));
+    for _ in 0..reps {
+        let t = Instant::now();
+        black_box(ours(&p, &opts));
+        t_ours.push(t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        black_box(theirs(&p));
+        t_theirs.push(t.elapsed().as_secs_f64());
     }
     t_ours.sort_by(f64::total_cmp);
     t_theirs.sort_by(f64::total_cmp);
-    let (mo, mt) = (t_ours[2], t_theirs[2]);
+    let (min_o, min_t) = (t_ours[0], t_theirs[0]);
+    let (med_o, med_t) = (t_ours[reps / 2], t_theirs[reps / 2]);
     println!(
-        "median time: dopri {:.1} µs, ode_solvers {:.1} µs, ratio dopri/ode_solvers = {:.3} (target ≤ 0.8)",
-        mo * 1e6,
-        mt * 1e6,
-        mo / mt
+        "interleaved x{reps}: min dopri {:.1} µs, ode_solvers {:.1} µs, ratio {:.3}; median dopri {:.1} µs, ode_solvers {:.1} µs, ratio {:.3} (target ≤ 0.8)",
+        min_o * 1e6,
+        min_t * 1e6,
+        min_o / min_t,
+        med_o * 1e6,
+        med_t * 1e6,
+        med_o / med_t
     );
     c.final_summary();
 }

@@ -278,6 +278,10 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             }
         }
         f(x + C2 * h, &y1, &mut k2);
+        // FACOLD**BETA does not depend on this step: computing it here, between stages, lets
+        // it overlap the latency of the stage evaluations instead of delaying the next step
+        // (same value as Hairer's, bit for bit; it is ~10 % of a step for small systems).
+        let facold_beta = facold.powf(beta);
         {
             let (ys, k1s, k2s) = (&y.as_slice()[..n], &k1.as_slice()[..n], &k2.as_slice()[..n]);
             let y1s = &mut y1.as_mut_slice()[..n];
@@ -406,7 +410,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         };
         // Hairer: FAC11 = ERR**EXPO1; FAC = FAC11/FACOLD**BETA; FAC = MAX(FACC2, MIN(FACC1, FAC/SAFE)).
         let fac11 = err.powf(expo1);
-        let fac = facc2.max(facc1.min(fac11 / facold.powf(beta) / safe));
+        let fac = facc2.max(facc1.min(fac11 / facold_beta / safe));
         let mut hnew = h / fac;
 
         if accepted {

@@ -13,12 +13,15 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     /// Forward to T then backward to t0 returns to y0. The pendulum (non-linear, not
-    /// dissipative) at rtol = atol = 1e-10: each leg's global error is a few tolerance units
-    /// per unit of time (accuracy.rs measures ~3 units over 20 for the linear oscillator),
-    /// so over 2·T ≤ 40 with |y| ≤ 3 the return error stays below ~1e-8; bound 1e-7.
+    /// dissipative) at rtol = atol = 1e-10, librating with energy p²/2 − cos q ≤ 0.25, well
+    /// below the separatrix (energy 1, where perturbations grow exponentially — proptest
+    /// found a start near it, kept in properties.proptest-regressions): each leg's global
+    /// error is a few tolerance units per unit of time (accuracy.rs: ~3 units over 20 for the
+    /// linear oscillator), plus the linear phase drift of a non-isochronous oscillator, so
+    /// over 2·T ≤ 40 the return error stays below ~1e-8; bound 1e-7.
     #[test]
     fn forward_then_backward_returns_to_the_start(
-        q in -2.5f64..2.5, p in -1.0f64..1.0, t_end in 0.5f64..20.0
+        q in -1.5f64..1.5, p in -0.8f64..0.8, t_end in 0.5f64..20.0
     ) {
         let opts = Options::default().rtol(1e-10).atol(1e-10).dense(false);
         let fwd = integrate(pendulum, 0.0, &[q, p], t_end, &opts).unwrap();
