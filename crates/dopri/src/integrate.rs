@@ -176,7 +176,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
     let mut k7 = y0.zeros_like();
     let mut y1 = y0.zeros_like();
     let mut ysti = y0.zeros_like();
-    let mut tmp = y0.zeros_like();
+    let tmp = y0.zeros_like();
 
     let need_con = opts.dense
         || !events.is_empty()
@@ -208,38 +208,45 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
     stats.nfev += 2;
 
     // Output set-up.
-    let mut times: Vec<f64> = Vec::new();
-    let mut states: Vec<S> = Vec::new();
     let out_times: &[f64] = match &opts.output {
         Output::Times(ts) => ts,
         _ => &[],
     };
-    let mut next_out = 0usize;
-    match &opts.output {
-        Output::Times(_) => {
-            while next_out < out_times.len() && out_times[next_out] == t0 {
-                times.push(t0);
-                states.push(y.clone());
-                next_out += 1;
-            }
-        }
-        _ => {
-            times.push(t0);
-            states.push(y.clone());
-        }
-    }
     let refine = match opts.output {
         Output::Refine(k) => k.max(1),
         _ => 1,
     };
-    let mut dense = opts.dense.then(DenseStore::default);
-
-    // Events: values at the start of the current step.
-    let mut g_old: Vec<f64> = events.iter_mut().map(|e| (e.g)(t0, &y)).collect();
-    let mut g_new: Vec<f64> = vec![0.0; events.len()];
-    let mut hits: Vec<EventHit<S>> = Vec::new();
-    let mut step_hits: Vec<(f64, usize, crate::Direction)> = Vec::new();
-    let mut terminal: Option<usize> = None;
+    let times_mode = matches!(opts.output, Output::Times(_));
+    let mut rec = Recorder {
+        times: Vec::new(),
+        states: Vec::new(),
+        out_times,
+        next_out: 0,
+        times_mode,
+        refine,
+        dense: opts.dense.then(DenseStore::default),
+        g_old: events.iter_mut().map(|e| (e.g)(t0, &y)).collect(),
+        g_new: vec![0.0; events.len()],
+        hits: Vec::new(),
+        step_hits: Vec::new(),
+        terminal: None,
+        tmp,
+        posneg,
+        n,
+    };
+    if times_mode {
+        while rec.next_out < out_times.len() && out_times[rec.next_out] == t0 {
+            rec.times.push(t0);
+            rec.states.push(y.clone());
+            rec.next_out += 1;
+        }
+    } else {
+        rec.times.push(t0);
+        rec.states.push(y.clone());
+    }
+    // The common case (output at the steps only) stays in the hot loop; everything else
+    // (events, interpolated output, dense storage) is recorded out of line.
+    let simple = events.is_empty() && rec.dense.is_none() && !times_mode && refine == 1;
 
     let mut facold: f64 = 1.0e-4;
     let mut stiff_countdown = nstiff; // NACCPT mod NSTIFF == 0 when it reaches 0
@@ -495,105 +502,10 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             // differ from tf in the last bit), so the final output time is tf itself.
             x = if last { tf } else { xph };
 
-            // Events on this step.
-            let mut stop_at: Option<f64> = None;
-            if !events.is_empty() {
-                step_hits.clear();
-                for (j, ev) in events.iter_mut().enumerate() {
-                    g_new[j] = (ev.g)(x, &y);
-                    if let Some(dir) = crossing(g_old[j], g_new[j], ev.direction) {
-                        let tol_t = 0.5e-12 * xold.abs().max(x.abs());
-                        let g = &mut ev.g;
-                        let te = brent(
-                            |t| {
-                                interp(&con, n, (t - xold) / h, tmp.as_mut_slice());
-                                g(t, &tmp)
-                            },
-                            xold,
-                            x,
-                            g_old[j],
-                            g_new[j],
-                            tol_t,
-                        );
-                        step_hits.push((te, j, dir));
-                    }
-                }
-                step_hits.sort_by(|a, b| ((a.0 - b.0) * posneg).total_cmp(&0.0));
-                for &(te, j, dir) in step_hits.iter() {
-                    let is_terminal = events[j].terminal;
-                    let ye = if te == x {
-                        y.clone()
-                    } else {
-                        let mut ye = y.zeros_like();
-                        interp(&con, n, (te - xold) / h, ye.as_mut_slice());
-                        ye
-                    };
-                    hits.push(EventHit {
-                        index: j,
-                        t: te,
-                        y: ye,
-                        direction: dir,
-                        terminal: is_terminal,
-                    });
-                    if is_terminal {
-                        terminal = Some(hits.len() - 1);
-                        stop_at = Some(te);
-                        break;
-                    }
-                }
-                std::mem::swap(&mut g_old, &mut g_new);
-            }
-            let t_stop = stop_at.unwrap_or(x);
-
-            // Output points of this step.
-            match &opts.output {
-                Output::Times(_) => {
-                    while next_out < out_times.len()
-                        && (out_times[next_out] - t_stop) * posneg <= 0.0
-                    {
-                        let t = out_times[next_out];
-                        let mut yo = y.zeros_like();
-                        if t == x {
-                            yo = y.clone();
-                        } else {
-                            interp(&con, n, (t - xold) / h, yo.as_mut_slice());
-                        }
-                        times.push(t);
-                        states.push(yo);
-                        next_out += 1;
-                    }
-                }
-                _ => {
-                    for j in 1..refine {
-                        let t = xold + h * (j as f64 / refine as f64);
-                        if (t - t_stop) * posneg >= 0.0 {
-                            break;
-                        }
-                        let mut yo = y.zeros_like();
-                        interp(&con, n, j as f64 / refine as f64, yo.as_mut_slice());
-                        times.push(t);
-                        states.push(yo);
-                    }
-                    if stop_at.is_none() {
-                        times.push(x);
-                        states.push(y.clone());
-                    }
-                }
-            }
-            if let Some(d) = dense.as_mut() {
-                d.seg_t.push(xold);
-                d.seg_h.push(h);
-                d.coef.extend_from_slice(&con);
-            }
-            if let Some(te) = stop_at {
-                let ye = terminal
-                    .and_then(|i| hits.get(i))
-                    .map(|e| e.y.clone())
-                    .unwrap_or_else(|| y.clone());
-                if times.last() != Some(&te) {
-                    times.push(te);
-                    states.push(ye.clone());
-                }
+            if simple {
+                rec.times.push(x);
+                rec.states.push(y.clone());
+            } else if let Some((te, ye)) = rec.record_step(events, &con, xold, x, h, &y) {
                 y = ye;
                 t_end = te;
                 h = hnew;
@@ -632,14 +544,153 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         y0: y0.clone(),
         t_end,
         y_end: y,
-        times,
-        states,
-        dense,
+        times: rec.times,
+        states: rec.states,
+        dense: rec.dense,
         stats,
         f_calls,
-        events: hits,
-        terminal,
+        events: rec.hits,
+        terminal: rec.terminal,
         stiff_at,
         h_next: h,
     })
+}
+
+/// What an integration records besides the state: output points, dense output, events.
+struct Recorder<'o, S> {
+    times: Vec<f64>,
+    states: Vec<S>,
+    out_times: &'o [f64],
+    next_out: usize,
+    times_mode: bool,
+    refine: usize,
+    dense: Option<DenseStore>,
+    g_old: Vec<f64>,
+    g_new: Vec<f64>,
+    hits: Vec<EventHit<S>>,
+    step_hits: Vec<(f64, usize, crate::Direction)>,
+    terminal: Option<usize>,
+    tmp: S,
+    posneg: f64,
+    n: usize,
+}
+
+impl<S: State> Recorder<'_, S> {
+    /// Records the accepted step `[xold, x]` of size `h` ending in `y`, whose continuous
+    /// extension is `con`: events located on it, output points, the dense segment. Returns
+    /// the time and state of a terminal event if one ends the integration in this step.
+    #[inline(never)]
+    fn record_step(
+        &mut self,
+        events: &mut [Event<'_, S>],
+        con: &[f64],
+        xold: f64,
+        x: f64,
+        h: f64,
+        y: &S,
+    ) -> Option<(f64, S)> {
+        let (n, posneg) = (self.n, self.posneg);
+        let mut stop_at: Option<f64> = None;
+        if !events.is_empty() {
+            self.step_hits.clear();
+            for (j, ev) in events.iter_mut().enumerate() {
+                self.g_new[j] = (ev.g)(x, y);
+                if let Some(dir) = crossing(self.g_old[j], self.g_new[j], ev.direction) {
+                    let tol_t = 0.5e-12 * xold.abs().max(x.abs());
+                    let g = &mut ev.g;
+                    let tmp = &mut self.tmp;
+                    let te = brent(
+                        |t| {
+                            interp(con, n, (t - xold) / h, tmp.as_mut_slice());
+                            g(t, tmp)
+                        },
+                        xold,
+                        x,
+                        self.g_old[j],
+                        self.g_new[j],
+                        tol_t,
+                    );
+                    self.step_hits.push((te, j, dir));
+                }
+            }
+            self.step_hits
+                .sort_by(|a, b| ((a.0 - b.0) * posneg).total_cmp(&0.0));
+            for &(te, j, dir) in self.step_hits.iter() {
+                let is_terminal = events[j].terminal;
+                let ye = if te == x {
+                    y.clone()
+                } else {
+                    let mut ye = y.zeros_like();
+                    interp(con, n, (te - xold) / h, ye.as_mut_slice());
+                    ye
+                };
+                self.hits.push(EventHit {
+                    index: j,
+                    t: te,
+                    y: ye,
+                    direction: dir,
+                    terminal: is_terminal,
+                });
+                if is_terminal {
+                    self.terminal = Some(self.hits.len() - 1);
+                    stop_at = Some(te);
+                    break;
+                }
+            }
+            std::mem::swap(&mut self.g_old, &mut self.g_new);
+        }
+        let t_stop = stop_at.unwrap_or(x);
+
+        // Output points of this step.
+        if self.times_mode {
+            while self.next_out < self.out_times.len()
+                && (self.out_times[self.next_out] - t_stop) * posneg <= 0.0
+            {
+                let t = self.out_times[self.next_out];
+                let yo = if t == x {
+                    y.clone()
+                } else {
+                    let mut yo = y.zeros_like();
+                    interp(con, n, (t - xold) / h, yo.as_mut_slice());
+                    yo
+                };
+                self.times.push(t);
+                self.states.push(yo);
+                self.next_out += 1;
+            }
+        } else {
+            let k = self.refine;
+            for j in 1..k {
+                let s = j as f64 / k as f64;
+                let t = xold + h * s;
+                if (t - t_stop) * posneg >= 0.0 {
+                    break;
+                }
+                let mut yo = y.zeros_like();
+                interp(con, n, s, yo.as_mut_slice());
+                self.times.push(t);
+                self.states.push(yo);
+            }
+            if stop_at.is_none() {
+                self.times.push(x);
+                self.states.push(y.clone());
+            }
+        }
+        if let Some(d) = self.dense.as_mut() {
+            d.seg_t.push(xold);
+            d.seg_h.push(h);
+            d.coef.extend_from_slice(con);
+        }
+        let te = stop_at?;
+        let ye = self
+            .terminal
+            .and_then(|i| self.hits.get(i))
+            .map(|e| e.y.clone())
+            .unwrap_or_else(|| y.clone());
+        if self.times.last() != Some(&te) {
+            self.times.push(te);
+            self.states.push(ye.clone());
+        }
+        Some((te, ye))
+    }
 }
