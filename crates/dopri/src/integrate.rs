@@ -47,6 +47,7 @@ fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
+#[inline(never)]
 /// Hairer's `HINIT`: a first step from `‖y0‖`, `‖f0‖` and a difference estimate of `‖y''‖`
 /// (one extra evaluation of `f`). `f1`, `y1` are scratch.
 #[allow(clippy::too_many_arguments)]
@@ -430,17 +431,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
                 if stiff_countdown == 0 {
                     stiff_countdown = nstiff;
                 }
-                let (k7s, k6s, y1s, yss) = (
-                    &k7.as_slice()[..n],
-                    &k6.as_slice()[..n],
-                    &y1.as_slice()[..n],
-                    &ysti.as_slice()[..n],
-                );
-                let (mut stnum, mut stden) = (0.0, 0.0);
-                for i in 0..n {
-                    stnum += (k7s[i] - k6s[i]).powi(2);
-                    stden += (y1s[i] - yss[i]).powi(2);
-                }
+                let (stnum, stden) = stiffness_sums(&k7, &k6, &y1, &ysti, n);
                 if stden > 0.0 {
                     hlamb = h * (stnum / stden).sqrt();
                 }
@@ -464,34 +455,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             }
 
             if need_con {
-                let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
-                let (k1s, k3s, k4s, k5s, k6s, k7s) = (
-                    &k1.as_slice()[..n],
-                    &k3.as_slice()[..n],
-                    &k4.as_slice()[..n],
-                    &k5.as_slice()[..n],
-                    &k6.as_slice()[..n],
-                    &k7.as_slice()[..n],
-                );
-                let (c0, rest) = con.split_at_mut(n);
-                let (c1, rest) = rest.split_at_mut(n);
-                let (c2, rest) = rest.split_at_mut(n);
-                let (c3, c4) = rest.split_at_mut(n);
-                for i in 0..n {
-                    let ydiff = y1s[i] - ys[i];
-                    let bspl = h * k1s[i] - ydiff;
-                    c0[i] = ys[i];
-                    c1[i] = ydiff;
-                    c2[i] = bspl;
-                    c3[i] = -h * k7s[i] + ydiff - bspl;
-                    c4[i] = h
-                        * (D1 * k1s[i]
-                            + D3 * k3s[i]
-                            + D4 * k4s[i]
-                            + D5 * k5s[i]
-                            + D6 * k6s[i]
-                            + D7 * k7s[i]);
-                }
+                continuous_extension(&mut con, h, &y, &y1, [&k1, &k3, &k4, &k5, &k6, &k7], n);
             }
 
             // FSAL: the last stage becomes the first of the next step.
@@ -692,5 +656,44 @@ impl<S: State> Recorder<'_, S> {
             self.states.push(ye.clone());
         }
         Some((te, ye))
+    }
+}
+
+/// Sums of Hairer's stiffness estimate `h·λ ≈ h·sqrt(Σ(k7 − k6)² / Σ(y_new − y_stage6)²)`.
+#[inline(never)]
+fn stiffness_sums<S: State>(k7: &S, k6: &S, y1: &S, ysti: &S, n: usize) -> (f64, f64) {
+    let (k7s, k6s, y1s, yss) = (
+        &k7.as_slice()[..n],
+        &k6.as_slice()[..n],
+        &y1.as_slice()[..n],
+        &ysti.as_slice()[..n],
+    );
+    let (mut stnum, mut stden) = (0.0, 0.0);
+    for i in 0..n {
+        stnum += (k7s[i] - k6s[i]).powi(2);
+        stden += (y1s[i] - yss[i]).powi(2);
+    }
+    (stnum, stden)
+}
+
+/// Hairer's `CONT` coefficients of the step from `y` to `y1` (Shampine's continuous
+/// extension): `y`, `Δy`, `h k1 − Δy`, `Δy − h k7 − (h k1 − Δy)`, `h Σ d_i k_i`.
+#[inline(never)]
+fn continuous_extension<S: State>(con: &mut [f64], h: f64, y: &S, y1: &S, k: [&S; 6], n: usize) {
+    let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
+    let [k1, k3, k4, k5, k6, k7] = k.map(|v| &v.as_slice()[..n]);
+    let (c0, rest) = con.split_at_mut(n);
+    let (c1, rest) = rest.split_at_mut(n);
+    let (c2, rest) = rest.split_at_mut(n);
+    let (c3, c4) = rest.split_at_mut(n);
+    let c4 = &mut c4[..n];
+    for i in 0..n {
+        let ydiff = y1s[i] - ys[i];
+        let bspl = h * k1[i] - ydiff;
+        c0[i] = ys[i];
+        c1[i] = ydiff;
+        c2[i] = bspl;
+        c3[i] = -h * k7[i] + ydiff - bspl;
+        c4[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
     }
 }
