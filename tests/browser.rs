@@ -151,3 +151,71 @@ fn every_figure_renders_in_headless_chromium() {
         let _ = std::fs::remove_file(d.with_extension("dom.html"));
     }
 }
+
+/// The real report: `fivelink verify` writes index.html, headless Chromium loads it from disk,
+/// and every figure of the report renders with no load error.
+#[test]
+fn the_verify_report_renders_in_headless_chromium() {
+    let Some(chromium) = find_chromium() else {
+        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
+            panic!("FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH");
+        }
+        println!("skipped: chromium not installed");
+        return;
+    };
+    let dir = fresh_dir("verify");
+    let derivations =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../derivations/arous-boubaker-2014");
+    let out = Command::new(env!("CARGO_BIN_EXE_fivelink"))
+        .args(["verify", "--out"])
+        .arg(&dir)
+        .arg("--derivations")
+        .arg(&derivations)
+        .stdout(Stdio::null())
+        .output()
+        .expect("fivelink runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Every figure REPORT.md links to exists next to it.
+    let md = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
+    let linked: Vec<&str> = md
+        .split("](")
+        .skip(1)
+        .filter_map(|s| s.split(')').next())
+        .filter(|s| s.ends_with(".svg"))
+        .collect();
+    assert!(
+        linked.len() >= 8,
+        "REPORT.md links {} figures",
+        linked.len()
+    );
+    for f in &linked {
+        assert!(
+            dir.join(f).is_file(),
+            "REPORT.md links {f}, which is missing"
+        );
+    }
+    let profile = fresh_dir("verify-profile");
+    let dom = dump_dom(&chromium, &dir.join("index.html"), &profile);
+    let total = body_attr(&dom, "data-figures-total");
+    assert!(
+        total
+            .as_deref()
+            .and_then(|t| t.parse::<usize>().ok())
+            .is_some_and(|n| n >= 8),
+        "{total:?}"
+    );
+    assert_eq!(
+        body_attr(&dom, "data-figures-ok"),
+        total,
+        "every figure renders"
+    );
+    assert_eq!(body_attr(&dom, "data-load-errors").as_deref(), Some("0"));
+    for d in [&dir, &profile] {
+        let _ = std::fs::remove_dir_all(d);
+        let _ = std::fs::remove_file(d.with_extension("dom.html"));
+    }
+}
