@@ -53,6 +53,9 @@ pub struct OdeOutput {
     /// Exact final state where the problem has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub exact: Option<Vec<f64>>,
+    /// Where Hairer's stiffness test fired (a warning; the integration went on), if it did.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiff_at: Option<f64>,
 }
 
 /// Run `fivelink ode`.
@@ -79,6 +82,7 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
         t: run.t,
         y: run.y,
         exact: run.exact,
+        stiff_at: run.stiff_at,
     };
     if args.json {
         return print_json(&out);
@@ -102,7 +106,7 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
             .fold(0.0, f64::max);
         println!("  exact {ex:?}  (max error {err:.3e})");
     }
-    if let Some(t) = run.stiff_at {
+    if let Some(t) = out.stiff_at {
         println!("  note: Hairer's stiffness test fired at t = {t}");
     }
     Ok(())
