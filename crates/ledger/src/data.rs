@@ -2,7 +2,7 @@
 //! per-claim errors that name file, line and id.
 //!
 //! The schema is documented in the header of `derivations/arous-boubaker-2014/claims.toml`
-//! and in the crate README. A claim that does not parse, uses an unknown symbol or names an
+//! and in the README (ledger section). A claim that does not parse, uses an unknown symbol or names an
 //! unknown target becomes a [`ClaimError`]; the other claims load normally.
 
 use std::collections::HashMap;

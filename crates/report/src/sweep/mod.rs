@@ -395,7 +395,7 @@ impl Default for PointOptions {
     /// ends only (`per_step = 1`, gait's default is 4) before gait's golden-section refinement
     /// of each max |U_i|, and 100 foot intervals.
     ///
-    /// Measured on a 20 × 20 (period, α) grid at 1e-8 (SWEEP.md): max |U1| and max |U| agree
+    /// Measured on a 20 × 20 (period, α) grid at 1e-8 (README, sweep section): max |U1| and max |U| agree
     /// with `per_step = 4` to 3e-12 relative (the refinement finds the same maxima); the
     /// tracking error, which at zero initial offset is integrator noise of a few 1e-9 rad, is
     /// then sampled at the step ends only (it differs by up to 4e-9 rad absolute). This saves
