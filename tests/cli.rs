@@ -366,19 +366,19 @@ fn check_passes_on_the_blessed_baseline_and_fails_on_a_perturbed_one() {
         String::from_utf8_lossy(&pass.stdout)
     );
 
-    // Perturb one failing claim's residual by 10 % (beyond its 1e-4 tolerance), and flip one
-    // check's status: both must be reported and make --check exit 1.
+    // Move the first claim's residual by 1 (beyond any claim tolerance: rel 1e-4, abs 1e-10)
+    // and flip the first check's status: both must be reported and make --check exit 1.
     let mut v: Value = serde_json::from_str(&blessed).unwrap();
-    let claim = v["claims"]
-        .as_array_mut()
-        .unwrap()
-        .iter_mut()
-        .find(|c| c["status"] == "fails")
-        .expect("the paper has at least one failing claim");
+    let claim = &mut v["claims"][0];
     let id = claim["id"].as_str().unwrap().to_string();
     let r = claim["residual"].as_f64().unwrap();
-    claim["residual"] = serde_json::json!(r * 1.1);
-    v["checks"][0]["status"] = serde_json::json!("fail");
+    claim["residual"] = serde_json::json!(r + 1.0);
+    let flipped = if v["checks"][0]["status"] == "pass" {
+        "fail"
+    } else {
+        "pass"
+    };
+    v["checks"][0]["status"] = serde_json::json!(flipped);
     let check_id = v["checks"][0]["id"].as_str().unwrap().to_string();
     std::fs::write(&baseline, serde_json::to_string_pretty(&v).unwrap()).unwrap();
     let fail = fivelink(
