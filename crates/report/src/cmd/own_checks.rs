@@ -236,20 +236,21 @@ pub fn integrator_checks() -> Vec<CheckRow> {
     rows
 }
 
-/// Closed-form and closed-loop checks for the case.
-pub fn gait_checks(case: &Case) -> Vec<CheckRow> {
-    let mut rows = Vec::new();
-    match gait::reduce_report(case) {
-        // Integrating (14) at rtol = atol = 1e-11 reproduces the closed form to ~1e-11.
-        Ok(rep) => rows.push(row(
-            "gait.closed_form_vs_integration",
-            rep.ode_max_deviation,
-            1e-9,
-        )),
-        Err(_) => rows.push(row("gait.closed_form_vs_integration", f64::NAN, 1e-9)),
-    }
-    match gait::simulate(case) {
-        Ok(sim) => {
+/// Closed-form and closed-loop checks for the case, from the reduction and the closed-loop run
+/// that verify has already computed (`None`: the simulation failed, which fails the checks).
+pub fn gait_checks(
+    case: &Case,
+    reduce: &gait::ReduceReport,
+    sim: Option<&gait::Simulation>,
+) -> Vec<CheckRow> {
+    // Integrating (14) at rtol = atol = 1e-11 reproduces the closed form to ~1e-11.
+    let mut rows = vec![row(
+        "gait.closed_form_vs_integration",
+        reduce.ode_max_deviation,
+        1e-9,
+    )];
+    match sim {
+        Some(sim) => {
             let off = case
                 .control
                 .initial_offset
@@ -270,8 +271,9 @@ pub fn gait_checks(case: &Case) -> Vec<CheckRow> {
                 1e-7,
             ));
         }
-        Err(_) => {
+        None => {
             rows.push(row("closed_loop.tracking_error", f64::NAN, 1e-7));
+            rows.push(row("closed_loop.work_energy_balance", f64::NAN, 1e-7));
         }
     }
     // Linearised about θeq, the computed-torque loop is exactly θ̃'' + Kv θ̃' + Kp θ̃ = 0: its

@@ -90,7 +90,7 @@ pub fn compute(case: &gait::Case, ledger: &ledger::Ledger) -> Result<Outcome, Cl
         checks.extend(own_checks::model_checks(case, conv));
     }
     checks.extend(own_checks::integrator_checks());
-    checks.extend(own_checks::gait_checks(case));
+    checks.extend(own_checks::gait_checks(case, &reduce, sim.as_ref()));
     let corrected_failing = lrep
         .claims
         .iter()
