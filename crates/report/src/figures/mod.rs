@@ -11,12 +11,13 @@
 //! | [`asymmetry`] | \|M − Mᵀ\| of the printed M as an annotated heat map |
 //! | [`torques`] | joint torques U(t), U₁ against Assumption 1 (5) |
 //! | [`eigenvalues`] | eigenvalues of the linearisation, open and closed loop |
-//! | [`sweep_heatmap`], [`sweep_line`] | a metric over a parameter sweep, failed points marked |
+//! | [`sweep_heatmap`], [`sweep_heatmap_diverging`], [`sweep_line`] | a metric over a parameter sweep (signed metrics red–white–blue), failed points marked |
 //!
 //! All figures share [`crate::style::STYLE`]; inputs are plain vectors so this module depends
 //! on no other crate of the workspace. Non-finite samples are gaps in a line, never an error.
 
 pub(crate) mod canvas;
+mod diverging;
 mod eigen;
 mod energy;
 mod heat;
@@ -30,7 +31,9 @@ pub use eigen::{EigenInput, eigenvalues};
 pub use energy::{EnergyInput, energy_drift};
 pub use heat::{AsymmetryInput, asymmetry};
 pub use joints::{JointsInput, joints};
-pub use sweep::{SweepHeatmapInput, SweepLineInput, sweep_heatmap, sweep_line};
+pub use sweep::{
+    SweepHeatmapInput, SweepLineInput, sweep_heatmap, sweep_heatmap_diverging, sweep_line,
+};
 pub use theta1::{Theta1Input, theta1, theta1_differences};
 pub use torques::{TorquesInput, torques};
 pub use walking::{Pose, WalkingInput, WalkingSeries, walking};

@@ -1,19 +1,22 @@
-//! Sweep figures (issue 7): a metric over a 2-D parameter grid as a heat map, and over a
-//! 1-D parameter as a line; failed runs are marked, never silently dropped.
+//! Sweep figures (issue 7): a metric over a 2-D parameter grid as a heat map (viridis for
+//! magnitudes, red–white–blue centred at 0 for signed metrics: one implementation, the colour
+//! mapping a parameter), and over a 1-D parameter as a line; failed runs are marked, never
+//! silently dropped.
 
 use plotters::element::Rectangle;
-use plotters::style::Color;
 use plotters::style::text_anchor::{HPos, VPos};
+use plotters::style::{Color, RGBColor};
 
 use super::canvas::{
     self, Axis, Decor, LegendEntry, Marker, Panel, SeriesStyle, draw_err, draw_legend,
     legend_height, u,
 };
+use super::diverging::{FAILED, TwoSlope, two_slope_bar};
 use super::heat::{ColourScale, colour_bar, dark};
 use super::{Figure, FigureError};
 use crate::style::{self, STYLE, format_value};
 
-/// Input of [`sweep_heatmap`]: `values[j][i]` is the metric at (`x[i]`, `y[j]`); `None`
+/// Input of [`sweep_heatmap`] and [`sweep_heatmap_diverging`]: `values[j][i]` is the metric at (`x[i]`, `y[j]`); `None`
 /// (or a non-finite value) marks a failed run.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SweepHeatmapInput {
@@ -35,7 +38,7 @@ pub struct SweepHeatmapInput {
     pub y: Vec<f64>,
     /// The metric, one row per y value.
     pub values: Vec<Vec<Option<f64>>>,
-    /// Colour on a log₁₀ scale (for metrics spanning decades).
+    /// Colour on a log₁₀ scale (for metrics spanning decades; [`sweep_heatmap`] only).
     pub log: bool,
 }
 
@@ -87,10 +90,80 @@ fn ok(v: Option<f64>, log: bool) -> Option<f64> {
     v.filter(|x| x.is_finite() && (!log || *x > 0.0))
 }
 
-/// Sweep heat map: one coloured cell per grid point (viridis, colour bar at the right), the
-/// value written in the cell when the grid is small enough, failed runs as white cells
-/// with a cross.
+/// How a heat map colours its cells.
+#[derive(Clone, Copy, Debug)]
+enum HeatScale {
+    /// Viridis from the lowest to the highest value, log₁₀ if `log` (magnitudes).
+    Sequential {
+        /// Log₁₀ colour; non-positive values are failed cells.
+        log: bool,
+    },
+    /// Red–white–blue centred at 0 (signed metrics).
+    Diverging,
+}
+
+/// A [`HeatScale`] fitted to the successful values.
+enum Colours {
+    Sequential(ColourScale),
+    Diverging(TwoSlope),
+}
+
+impl Colours {
+    fn fit(kind: HeatScale, good: &[f64], title: &str) -> Colours {
+        match kind {
+            HeatScale::Sequential { log } => {
+                let axis = match canvas::finite_range([good]) {
+                    Some((lo, hi)) if log => Axis::log(lo, hi, title),
+                    Some((lo, hi)) => Axis::linear(lo, hi, title, 5),
+                    None => Axis::linear(0.0, 1.0, title, 5),
+                };
+                Colours::Sequential(ColourScale { axis })
+            }
+            HeatScale::Diverging => Colours::Diverging(TwoSlope::new(good)),
+        }
+    }
+
+    /// The colour of a successful cell.
+    fn colour(&self, v: f64) -> RGBColor {
+        match self {
+            Colours::Sequential(s) => s.colour(v).unwrap_or(style::WHITE),
+            Colours::Diverging(s) => s.colour(v),
+        }
+    }
+
+    /// The fill of a failed cell (`None`: the white background).
+    fn failed_fill(&self) -> Option<RGBColor> {
+        match self {
+            Colours::Sequential(_) => None,
+            Colours::Diverging(_) => Some(FAILED),
+        }
+    }
+
+    /// Draws the colour bar in `rect`.
+    fn bar(&self, area: &canvas::Area, rect: canvas::Rect, title: &str) -> Result<(), FigureError> {
+        match self {
+            Colours::Sequential(s) => colour_bar(area, rect, s),
+            Colours::Diverging(s) => two_slope_bar(area, rect, s, title),
+        }
+    }
+}
+
+/// Sweep heat map: one coloured cell per grid point (viridis, log₁₀ if `input.log`, colour
+/// bar at the right), the value written in the cell when the grid is small enough, failed
+/// runs as white cells with a cross.
 pub fn sweep_heatmap(input: &SweepHeatmapInput) -> Result<Figure, FigureError> {
+    heatmap(input, HeatScale::Sequential { log: input.log })
+}
+
+/// Sweep heat map of a signed metric: red below 0, white at 0, blue above, each side scaled
+/// to its own extreme, so the sign boundary is the white band between the two colours;
+/// failed runs as grey cells with a black cross. `input.log` is ignored.
+pub fn sweep_heatmap_diverging(input: &SweepHeatmapInput) -> Result<Figure, FigureError> {
+    heatmap(input, HeatScale::Diverging)
+}
+
+/// The heat map of [`sweep_heatmap`] and [`sweep_heatmap_diverging`], coloured by `kind`.
+fn heatmap(input: &SweepHeatmapInput, kind: HeatScale) -> Result<Figure, FigureError> {
     let file = "sweep_heatmap.svg";
     if input.values.len() != input.y.len() {
         return Err(FigureError::LengthMismatch {
@@ -115,32 +188,27 @@ pub fn sweep_heatmap(input: &SweepHeatmapInput) -> Result<Figure, FigureError> {
             figure: file.into(),
         });
     }
+    let log = matches!(kind, HeatScale::Sequential { log: true });
     let good: Vec<f64> = input
         .values
         .iter()
         .flatten()
-        .filter_map(|v| ok(*v, input.log))
+        .filter_map(|v| ok(*v, log))
         .collect();
-    let failed = input
-        .values
-        .iter()
-        .flatten()
-        .filter(|v| ok(**v, input.log).is_none())
-        .count();
     let total = input.x.len() * input.y.len();
+    let failed = total - good.len();
     let metric_title = with_unit(&input.metric, &input.metric_unit);
-    let axis = match canvas::finite_range([good.as_slice()]) {
-        Some((lo, hi)) if input.log => Axis::log(lo, hi, &metric_title),
-        Some((lo, hi)) => Axis::linear(lo, hi, &metric_title, 5),
-        None => Axis::linear(0.0, 1.0, &metric_title, 5),
-    };
-    let scale = ColourScale { axis };
+    let colours = Colours::fit(kind, &good, &metric_title);
     let xe = edges(&input.x);
     let ye = edges(&input.y);
     let fail_style = SeriesStyle::markers(style::BLACK, Marker::Cross);
+    let fail_label = match kind {
+        HeatScale::Sequential { .. } => "failed run",
+        HeatScale::Diverging => "failed run, grey",
+    };
     let legend = if failed > 0 {
         vec![LegendEntry::new(
-            &format!("failed run ({failed} of {total})"),
+            &format!("{fail_label} ({failed} of {total})"),
             fail_style,
         )]
     } else {
@@ -172,48 +240,66 @@ pub fn sweep_heatmap(input: &SweepHeatmapInput) -> Result<Figure, FigureError> {
                 ..Decor::default()
             },
         );
-        // Values are written into the cells only if every label fits its cell.
-        let narrowest = (0..input.x.len())
-            .map(|i| (panel.px(xe[i + 1], ye[0]).0 - panel.px(xe[i], ye[0]).0).abs())
-            .min()
-            .unwrap_or(0);
-        let lowest = (0..input.y.len())
-            .map(|j| (panel.px(xe[0], ye[j]).1 - panel.px(xe[0], ye[j + 1]).1).abs())
-            .min()
-            .unwrap_or(0);
-        let widest = good
-            .iter()
-            .map(|v| canvas::text_w(&format_value(*v), STYLE.annotation_px))
-            .max()
-            .unwrap_or(0);
-        let annotate = (widest as f64) < 0.9 * narrowest as f64
-            && canvas::uf(STYLE.annotation_px * 1.2) < lowest as f64;
+        let (annotate, cross) = match kind {
+            // Values are written into the cells only if every label fits its cell.
+            HeatScale::Sequential { .. } => {
+                let narrowest = (0..input.x.len())
+                    .map(|i| (panel.px(xe[i + 1], ye[0]).0 - panel.px(xe[i], ye[0]).0).abs())
+                    .min()
+                    .unwrap_or(0);
+                let lowest = (0..input.y.len())
+                    .map(|j| (panel.px(xe[0], ye[j]).1 - panel.px(xe[0], ye[j + 1]).1).abs())
+                    .min()
+                    .unwrap_or(0);
+                let widest = good
+                    .iter()
+                    .map(|v| canvas::text_w(&format_value(*v), STYLE.annotation_px))
+                    .max()
+                    .unwrap_or(0);
+                let fits = (widest as f64) < 0.9 * narrowest as f64
+                    && canvas::uf(STYLE.annotation_px * 1.2) < lowest as f64;
+                (fits, u(6))
+            }
+            // No values in the cells; crosses no larger than half a cell.
+            HeatScale::Diverging => {
+                let r = u(6).min(
+                    (panel.plot.width() / (2 * input.x.len() as i32))
+                        .min(panel.plot.height() / (2 * input.y.len() as i32))
+                        .max(u(1)),
+                );
+                (false, r)
+            }
+        };
         for (j, row) in input.values.iter().enumerate() {
             for (i, v) in row.iter().enumerate() {
                 let a = panel.px(xe[i], ye[j + 1]);
                 let b = panel.px(xe[i + 1], ye[j]);
                 let centre = ((a.0 + b.0) / 2, (a.1 + b.1) / 2);
-                match ok(*v, input.log) {
-                    Some(val) => {
-                        let c = scale.colour(val).unwrap_or(style::WHITE);
-                        // One unit of overlap hides anti-aliasing seams between cells.
-                        let b1 = (b.0 + 1, b.1 + 1);
-                        area.draw(&Rectangle::new([a, b1], c.filled()))
-                            .map_err(draw_err)?;
-                        if annotate {
-                            canvas::text_coloured(
-                                area,
-                                &format_value(val),
-                                centre,
-                                STYLE.annotation_px,
-                                (HPos::Center, VPos::Center),
-                                false,
-                                if dark(c) { style::WHITE } else { style::BLACK },
-                            )?;
-                        }
+                let value = ok(*v, log);
+                if let Some(c) =
+                    value.map_or(colours.failed_fill(), |val| Some(colours.colour(val)))
+                {
+                    // One unit of overlap hides anti-aliasing seams between cells.
+                    let b1 = (b.0 + 1, b.1 + 1);
+                    area.draw(&Rectangle::new([a, b1], c.filled()))
+                        .map_err(draw_err)?;
+                }
+                match value {
+                    Some(val) if annotate => {
+                        let c = colours.colour(val);
+                        canvas::text_coloured(
+                            area,
+                            &format_value(val),
+                            centre,
+                            STYLE.annotation_px,
+                            (HPos::Center, VPos::Center),
+                            false,
+                            if dark(c) { style::WHITE } else { style::BLACK },
+                        )?;
                     }
+                    Some(_) => {}
                     None => {
-                        canvas::draw_marker(area, centre, Marker::Cross, style::BLACK, u(6))?;
+                        canvas::draw_marker(area, centre, Marker::Cross, style::BLACK, cross)?;
                     }
                 }
             }
@@ -225,15 +311,25 @@ pub fn sweep_heatmap(input: &SweepHeatmapInput) -> Result<Figure, FigureError> {
             bar_area.x1,
             panel.plot.y1,
         );
-        colour_bar(area, bar, &scale)?;
+        colours.bar(area, bar, &metric_title)?;
         draw_legend(area, strip, &legend)
     })?;
     let range = match canvas::finite_range([good.as_slice()]) {
         Some((lo, hi)) => format!("from {} to {}", format_value(lo), format_value(hi)),
         None => "no successful run".to_string(),
     };
+    let marks = match kind {
+        HeatScale::Sequential { .. } => format!("crosses mark the {failed} failed runs"),
+        HeatScale::Diverging => {
+            let negative = good.iter().filter(|v| **v < 0.0).count();
+            format!(
+                "red cells are below zero ({negative} of {total}), blue above, grey crosses \
+                 the {failed} failed runs"
+            )
+        }
+    };
     let caption = format!(
-        "{} over {} × {} ({} × {} grid), {range} {}; crosses mark the {failed} failed runs.",
+        "{} over {} × {} ({} × {} grid), {range} {}; {marks}.",
         input.metric,
         input.x_name,
         input.y_name,
@@ -325,4 +421,52 @@ pub fn sweep_line(input: &SweepLineInput) -> Result<Figure, FigureError> {
         caption,
         svg,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 3 × 2 grid with values of both signs and one failed point.
+    fn signed() -> SweepHeatmapInput {
+        SweepHeatmapInput {
+            x_name: "gait.alpha".into(),
+            x_unit: "rad".into(),
+            y_name: "gait.period".into(),
+            y_unit: "s".into(),
+            metric: "min foot height".into(),
+            metric_unit: "m".into(),
+            x: vec![0.1, 0.2, 0.3],
+            y: vec![1.0, 2.0],
+            values: vec![
+                vec![Some(-0.02), Some(0.0), None],
+                vec![Some(0.01), Some(f64::NAN), Some(0.05)],
+            ],
+            log: false,
+        }
+    }
+
+    #[test]
+    fn the_two_scales_share_the_frame_and_differ_in_colours_and_marks() {
+        let d = sweep_heatmap_diverging(&signed()).expect("diverging");
+        let s = sweep_heatmap(&signed()).expect("sequential");
+        // Same frame: size, title, axis titles; NaN and None are both failed runs.
+        assert_eq!(d.title, s.title);
+        for fig in [&d, &s] {
+            assert!(fig.svg.contains("gait.alpha (rad)") && fig.svg.contains("gait.period (s)"));
+        }
+        assert!(d.svg.contains("failed run, grey (2 of 6)"), "{}", d.svg);
+        assert!(s.svg.contains("failed run (2 of 6)") && !s.svg.contains("grey"));
+        // Failed cells are filled grey only on the diverging map; its lowest value is the
+        // darkest red anchor of RdBu (178, 24, 43) = #B2182B.
+        let grey = format!("#{:02X}{:02X}{:02X}", FAILED.0, FAILED.1, FAILED.2);
+        assert!(d.svg.contains(&grey) && !s.svg.contains(&grey));
+        assert!(d.svg.contains("#B2182B"));
+        assert!(
+            d.caption.contains("red cells are below zero (1 of 6)"),
+            "{}",
+            d.caption
+        );
+        assert!(s.caption.contains("crosses mark the 2 failed runs"));
+    }
 }
