@@ -193,6 +193,200 @@ impl ReportInput {
     }
 }
 
+/// One cell of a report table: its text and what kind of text it is; each writer adds its
+/// own escaping and markup.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Cell {
+    /// Plain text.
+    Text(String),
+    /// A formatted number (or `—` for none).
+    Number(String),
+    /// A formula or a case-file key, shown as code.
+    Code(String),
+    /// A verdict word; `ok` says whether it is good news.
+    Verdict {
+        /// The word, e.g. `holds`, `inconsistent`, `pass`.
+        word: String,
+        /// Good news (the HTML badge's colour).
+        ok: bool,
+        /// When a plain-text writer (Markdown) emphasises it.
+        emphasis: Emphasis,
+    },
+}
+
+/// When a plain-text writer emphasises a [`Cell::Verdict`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Emphasis {
+    /// Always (the claim verdicts: the report's result).
+    Always,
+    /// Only bad news.
+    WhenBad,
+    /// Bad news, in capitals (a failed own check: the tool itself is in doubt).
+    ShoutWhenBad,
+}
+
+/// A report table: what both writers show for one section.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    /// Anchor of the section, e.g. `claims`.
+    pub id: &'static str,
+    /// Section heading, e.g. `Claims`.
+    pub heading: &'static str,
+    /// The sentence shown instead of an empty table.
+    pub empty: &'static str,
+    /// Column headers.
+    pub header: &'static [&'static str],
+    /// One row of cells per item, as many as `header`.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl ReportInput {
+    /// The claims: id, equation, verdict, residual, readings it holds under, diagnosis.
+    pub fn claims_table(&self) -> Table {
+        Table {
+            id: "claims",
+            heading: "Claims",
+            empty: "No claims were checked.",
+            header: &[
+                "id",
+                "equation",
+                "verdict",
+                "residual",
+                "holds under",
+                "diagnosis",
+            ],
+            rows: self
+                .claims
+                .iter()
+                .map(|c| {
+                    vec![
+                        Cell::Text(c.id.clone()),
+                        Cell::Text(c.equation.clone()),
+                        Cell::Verdict {
+                            word: c.status.clone(),
+                            ok: c.status == "holds",
+                            emphasis: Emphasis::Always,
+                        },
+                        Cell::Number(number(c.residual)),
+                        Cell::Text(c.holds_under_text()),
+                        Cell::Text(c.diagnosis.clone()),
+                    ]
+                })
+                .collect(),
+        }
+    }
+
+    /// The errata: equation, printed and corrected formula, evidence.
+    pub fn errata_table(&self) -> Table {
+        Table {
+            id: "errata",
+            heading: "Errata",
+            empty: "No errata.",
+            header: &["equation", "printed", "corrected", "evidence"],
+            rows: self
+                .errata
+                .iter()
+                .map(|e| {
+                    vec![
+                        Cell::Text(e.equation.clone()),
+                        Cell::Code(e.printed.clone()),
+                        Cell::Code(e.corrected.clone()),
+                        Cell::Text(e.evidence.clone()),
+                    ]
+                })
+                .collect(),
+        }
+    }
+
+    /// The consistency results: id, what, value, limit, result.
+    pub fn consistency_table(&self) -> Table {
+        Table {
+            id: "consistency",
+            heading: "Consistency",
+            empty: "No consistency results.",
+            header: &["id", "what", "value", "limit", "result"],
+            rows: self
+                .consistency
+                .iter()
+                .map(|c| {
+                    measured_row(
+                        &c.id,
+                        &c.description,
+                        c.value,
+                        c.limit.map_or("—".to_string(), number),
+                        if c.ok { "consistent" } else { "inconsistent" },
+                        c.ok,
+                        Emphasis::WhenBad,
+                    )
+                })
+                .collect(),
+        }
+    }
+
+    /// The own checks: id, what, value, limit, status.
+    pub fn checks_table(&self) -> Table {
+        Table {
+            id: "checks",
+            heading: "Own checks",
+            empty: "No checks were run.",
+            header: &["id", "what", "value", "limit", "status"],
+            rows: self
+                .checks
+                .iter()
+                .map(|c| {
+                    measured_row(
+                        &c.id,
+                        &c.description,
+                        c.value,
+                        number(c.limit),
+                        c.status_text(),
+                        c.status == CheckStatus::Pass,
+                        Emphasis::ShoutWhenBad,
+                    )
+                })
+                .collect(),
+        }
+    }
+
+    /// The case summary: key, value (the writers leave the section out when it is empty).
+    pub fn case_table(&self) -> Table {
+        Table {
+            id: "case",
+            heading: "Case",
+            empty: "",
+            header: &["key", "value"],
+            rows: self
+                .case_summary
+                .iter()
+                .map(|e| vec![Cell::Code(e.key.clone()), Cell::Text(e.value.clone())])
+                .collect(),
+        }
+    }
+}
+
+/// A row of the consistency and own-checks tables: id, what, value, limit, verdict.
+fn measured_row(
+    id: &str,
+    what: &str,
+    value: f64,
+    limit: String,
+    word: &str,
+    ok: bool,
+    emphasis: Emphasis,
+) -> Vec<Cell> {
+    vec![
+        Cell::Text(id.to_string()),
+        Cell::Text(what.to_string()),
+        Cell::Number(number(value)),
+        Cell::Number(limit),
+        Cell::Verdict {
+            word: word.to_string(),
+            ok,
+            emphasis,
+        },
+    ]
+}
+
 /// A number for the report tables (3 significant digits, `n/a` for NaN).
 pub(crate) fn number(v: f64) -> String {
     if v.is_nan() {

@@ -7,7 +7,7 @@
 //! `<head>`) onto `<body>`, so a headless browser (`chromium --dump-dom`) can confirm that
 //! every figure rendered and nothing failed to load.
 
-use crate::document::{ReportInput, number};
+use crate::document::{Cell, ReportInput, Table};
 use crate::figures::Figure;
 
 /// Escapes text for HTML element content and attribute values.
@@ -88,33 +88,41 @@ fn badge(ok: bool, text: &str) -> String {
     )
 }
 
-fn table(out: &mut String, header: &[&str], rows: &[Vec<String>]) {
-    out.push_str("<table>\n<thead><tr>");
-    for h in header {
-        out.push_str(&format!("<th>{}</th>", escape(h)));
+/// A table cell as a `<td>`.
+fn td(c: &Cell) -> String {
+    match c {
+        Cell::Text(s) => format!("<td>{}</td>", escape(s)),
+        Cell::Number(s) => format!("<td class=\"num\">{}</td>", escape(s)),
+        Cell::Code(s) => format!("<td><code>{}</code></td>", escape(s)),
+        Cell::Verdict { word, ok, .. } => format!("<td>{}</td>", badge(*ok, word)),
     }
-    out.push_str("</tr></thead>\n<tbody>\n");
-    for r in rows {
-        out.push_str("<tr>");
-        for c in r {
-            out.push_str(c);
-        }
-        out.push_str("</tr>\n");
-    }
-    out.push_str("</tbody>\n</table>\n");
 }
 
-fn td(s: &str) -> String {
-    format!("<td>{}</td>", escape(s))
-}
-fn td_num(s: &str) -> String {
-    format!("<td class=\"num\">{}</td>", escape(s))
-}
-fn td_code(s: &str) -> String {
-    format!("<td><code>{}</code></td>", escape(s))
-}
-fn td_raw(s: String) -> String {
-    format!("<td>{s}</td>")
+/// A section: its heading, then the table or, without rows, the table's `empty` sentence.
+fn section(out: &mut String, t: &Table) {
+    out.push_str(&format!(
+        "<section id=\"{}\">\n<h2>{}</h2>\n",
+        t.id,
+        escape(t.heading)
+    ));
+    if t.rows.is_empty() {
+        out.push_str(&format!("<p>{}</p>\n", escape(t.empty)));
+    } else {
+        out.push_str("<table>\n<thead><tr>");
+        for h in t.header {
+            out.push_str(&format!("<th>{}</th>", escape(h)));
+        }
+        out.push_str("</tr></thead>\n<tbody>\n");
+        for r in &t.rows {
+            out.push_str("<tr>");
+            for c in r {
+                out.push_str(&td(c));
+            }
+            out.push_str("</tr>\n");
+        }
+        out.push_str("</tbody>\n</table>\n");
+    }
+    out.push_str("</section>\n");
 }
 
 fn figure(out: &mut String, i: usize, f: &Figure) {
@@ -158,62 +166,8 @@ pub fn render(input: &ReportInput) -> String {
     }
     o.push_str("</nav>\n</header>\n");
 
-    o.push_str("<section id=\"claims\">\n<h2>Claims</h2>\n");
-    if input.claims.is_empty() {
-        o.push_str("<p>No claims were checked.</p>\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .claims
-            .iter()
-            .map(|c| {
-                vec![
-                    td(&c.id),
-                    td(&c.equation),
-                    td_raw(badge(c.status == "holds", &c.status)),
-                    td_num(&number(c.residual)),
-                    td(&c.holds_under_text()),
-                    td(&c.diagnosis),
-                ]
-            })
-            .collect();
-        table(
-            &mut o,
-            &[
-                "id",
-                "equation",
-                "verdict",
-                "residual",
-                "holds under",
-                "diagnosis",
-            ],
-            &rows,
-        );
-    }
-    o.push_str("</section>\n");
-
-    o.push_str("<section id=\"errata\">\n<h2>Errata</h2>\n");
-    if input.errata.is_empty() {
-        o.push_str("<p>No errata.</p>\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .errata
-            .iter()
-            .map(|e| {
-                vec![
-                    td(&e.equation),
-                    td_code(&e.printed),
-                    td_code(&e.corrected),
-                    td(&e.evidence),
-                ]
-            })
-            .collect();
-        table(
-            &mut o,
-            &["equation", "printed", "corrected", "evidence"],
-            &rows,
-        );
-    }
-    o.push_str("</section>\n");
+    section(&mut o, &input.claims_table());
+    section(&mut o, &input.errata_table());
 
     o.push_str("<section id=\"figures\">\n<h2>Figures</h2>\n");
     for (i, f) in input.figures.iter().enumerate() {
@@ -221,60 +175,10 @@ pub fn render(input: &ReportInput) -> String {
     }
     o.push_str("</section>\n");
 
-    o.push_str("<section id=\"consistency\">\n<h2>Consistency</h2>\n");
-    if input.consistency.is_empty() {
-        o.push_str("<p>No consistency results.</p>\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .consistency
-            .iter()
-            .map(|c| {
-                vec![
-                    td(&c.id),
-                    td(&c.description),
-                    td_num(&number(c.value)),
-                    td_num(&c.limit.map_or("—".to_string(), number)),
-                    td_raw(badge(
-                        c.ok,
-                        if c.ok { "consistent" } else { "inconsistent" },
-                    )),
-                ]
-            })
-            .collect();
-        table(&mut o, &["id", "what", "value", "limit", "result"], &rows);
-    }
-    o.push_str("</section>\n");
-
-    o.push_str("<section id=\"checks\">\n<h2>Own checks</h2>\n");
-    if input.checks.is_empty() {
-        o.push_str("<p>No checks were run.</p>\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .checks
-            .iter()
-            .map(|c| {
-                vec![
-                    td(&c.id),
-                    td(&c.description),
-                    td_num(&number(c.value)),
-                    td_num(&number(c.limit)),
-                    td_raw(badge(c.status_text() == "pass", c.status_text())),
-                ]
-            })
-            .collect();
-        table(&mut o, &["id", "what", "value", "limit", "status"], &rows);
-    }
-    o.push_str("</section>\n");
-
+    section(&mut o, &input.consistency_table());
+    section(&mut o, &input.checks_table());
     if !input.case_summary.is_empty() {
-        o.push_str("<section id=\"case\">\n<h2>Case</h2>\n");
-        let rows: Vec<Vec<String>> = input
-            .case_summary
-            .iter()
-            .map(|e| vec![td_code(&e.key), td(&e.value)])
-            .collect();
-        table(&mut o, &["key", "value"], &rows);
-        o.push_str("</section>\n");
+        section(&mut o, &input.case_table());
     }
 
     o.push_str(&format!(

@@ -1,7 +1,7 @@
 //! `REPORT.md`: the report as GitHub-flavoured Markdown, figures as relative links to the
 //! `.svg` files written beside it.
 
-use crate::document::{ReportInput, number};
+use crate::document::{Cell, Emphasis, ReportInput, Table};
 
 /// Escapes text for a Markdown table cell: `|` and newlines would break the row.
 fn cell(s: &str) -> String {
@@ -22,14 +22,34 @@ fn code(s: &str) -> String {
     }
 }
 
-fn table(out: &mut String, header: &[&str], rows: &[Vec<String>]) {
-    out.push_str(&format!("| {} |\n", header.join(" | ")));
+/// A table cell as Markdown.
+fn md_cell(c: &Cell) -> String {
+    match c {
+        Cell::Text(s) | Cell::Number(s) => cell(s),
+        Cell::Code(s) => code(s),
+        Cell::Verdict { word, ok, emphasis } => match (emphasis, ok) {
+            (Emphasis::Always, _) | (Emphasis::WhenBad, false) => format!("**{}**", cell(word)),
+            (Emphasis::ShoutWhenBad, false) => format!("**{}**", cell(&word.to_uppercase())),
+            _ => cell(word),
+        },
+    }
+}
+
+/// A section: its heading, then the table or, without rows, the table's `empty` sentence.
+fn section(out: &mut String, t: &Table) {
+    out.push_str(&format!("## {}\n\n", t.heading));
+    if t.rows.is_empty() {
+        out.push_str(&format!("{}\n\n", t.empty));
+        return;
+    }
+    out.push_str(&format!("| {} |\n", t.header.join(" | ")));
     out.push_str(&format!(
         "|{}\n",
-        header.iter().map(|_| "---|").collect::<String>()
+        t.header.iter().map(|_| "---|").collect::<String>()
     ));
-    for r in rows {
-        out.push_str(&format!("| {} |\n", r.join(" | ")));
+    for r in &t.rows {
+        let cells: Vec<String> = r.iter().map(md_cell).collect();
+        out.push_str(&format!("| {} |\n", cells.join(" | ")));
     }
     out.push('\n');
 }
@@ -43,60 +63,8 @@ pub fn render(input: &ReportInput) -> String {
         out.push_str(&format!("{n}\n\n"));
     }
 
-    out.push_str("## Claims\n\n");
-    if input.claims.is_empty() {
-        out.push_str("No claims were checked.\n\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .claims
-            .iter()
-            .map(|c| {
-                vec![
-                    cell(&c.id),
-                    cell(&c.equation),
-                    format!("**{}**", cell(&c.status)),
-                    number(c.residual),
-                    cell(&c.holds_under_text()),
-                    cell(&c.diagnosis),
-                ]
-            })
-            .collect();
-        table(
-            &mut out,
-            &[
-                "id",
-                "equation",
-                "verdict",
-                "residual",
-                "holds under",
-                "diagnosis",
-            ],
-            &rows,
-        );
-    }
-
-    out.push_str("## Errata\n\n");
-    if input.errata.is_empty() {
-        out.push_str("No errata.\n\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .errata
-            .iter()
-            .map(|e| {
-                vec![
-                    cell(&e.equation),
-                    code(&e.printed),
-                    code(&e.corrected),
-                    cell(&e.evidence),
-                ]
-            })
-            .collect();
-        table(
-            &mut out,
-            &["equation", "printed", "corrected", "evidence"],
-            &rows,
-        );
-    }
+    section(&mut out, &input.claims_table());
+    section(&mut out, &input.errata_table());
 
     out.push_str("## Figures\n\n");
     for (i, f) in input.figures.iter().enumerate() {
@@ -105,62 +73,10 @@ pub fn render(input: &ReportInput) -> String {
         out.push_str(&format!("*{}*\n\n", f.caption));
     }
 
-    out.push_str("## Consistency\n\n");
-    if input.consistency.is_empty() {
-        out.push_str("No consistency results.\n\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .consistency
-            .iter()
-            .map(|c| {
-                vec![
-                    cell(&c.id),
-                    cell(&c.description),
-                    number(c.value),
-                    c.limit.map_or("—".to_string(), number),
-                    if c.ok {
-                        "consistent"
-                    } else {
-                        "**inconsistent**"
-                    }
-                    .to_string(),
-                ]
-            })
-            .collect();
-        table(&mut out, &["id", "what", "value", "limit", "result"], &rows);
-    }
-
-    out.push_str("## Own checks\n\n");
-    if input.checks.is_empty() {
-        out.push_str("No checks were run.\n\n");
-    } else {
-        let rows: Vec<Vec<String>> = input
-            .checks
-            .iter()
-            .map(|c| {
-                vec![
-                    cell(&c.id),
-                    cell(&c.description),
-                    number(c.value),
-                    number(c.limit),
-                    if c.status_text() == "pass" {
-                        "pass".to_string()
-                    } else {
-                        "**FAIL**".to_string()
-                    },
-                ]
-            })
-            .collect();
-        table(&mut out, &["id", "what", "value", "limit", "status"], &rows);
-    }
+    section(&mut out, &input.consistency_table());
+    section(&mut out, &input.checks_table());
     if !input.case_summary.is_empty() {
-        out.push_str("## Case\n\n");
-        let rows: Vec<Vec<String>> = input
-            .case_summary
-            .iter()
-            .map(|e| vec![code(&e.key), cell(&e.value)])
-            .collect();
-        table(&mut out, &["key", "value"], &rows);
+        section(&mut out, &input.case_table());
     }
 
     // Exactly one trailing newline.
