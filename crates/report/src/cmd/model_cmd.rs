@@ -10,7 +10,7 @@ use super::{CliError, load_case, parse_five, print_json};
 /// Arguments of `fivelink model`.
 #[derive(Debug, Args)]
 pub struct ModelArgs {
-    /// Case file (TOML); its [robot] table and convention are used.
+    /// Case file (TOML); its `[robot]` table and convention are used.
     #[arg(long, value_name = "FILE")]
     pub case: Option<PathBuf>,
     /// Override the case's convention: printed | hanging.

@@ -19,7 +19,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE")]
     pub case: Option<PathBuf>,
     /// A parameter to vary: NAME=START:STOP:N, N values from START to STOP inclusive. NAME is
-    /// a scalar case key (gait.period, gait.alpha, robot.mass[3] (0-based), control.kp, ...).
+    /// a scalar case key (gait.period, gait.alpha, `robot.mass[3]` (0-based), control.kp, ...).
     /// Once for a 1-D grid, twice for a 2-D grid (the first is the heat map's x axis).
     #[arg(long, value_name = "NAME=START:STOP:N", action = clap::ArgAction::Append)]
     pub vary: Vec<String>,
