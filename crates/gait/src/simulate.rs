@@ -20,7 +20,6 @@ use std::cell::Cell;
 use std::fmt::Write as _;
 
 use model::{Matrix5, Robot, Vector5};
-use nalgebra::Cholesky;
 use serde::Serialize;
 
 use crate::case::{Case, ControlParams, GaitParams};
@@ -266,9 +265,10 @@ pub fn simulate_with(case: &Case, opts: &SimOptions) -> Result<Simulation, GaitE
         let terms = robot.terms(&q, &dq);
         let hg = terms.h + terms.g;
         let tau = ctl.d * (ctl.d_inv * ctl.generalized_force(t, &q, &dq, &terms.m, &hg).0);
-        match Cholesky::new(terms.m) {
-            Some(ch) => {
-                let ddq = ch.solve(&(tau - hg));
+        // The model's fixed-size 5×5 Cholesky solve (~40 ns, against ~185 ns for nalgebra's
+        // general one): this right-hand side is the whole cost of a closed-loop run.
+        match model::fast::cholesky_solve(&terms.m, &(tau - hg)) {
+            Some(ddq) => {
                 dy[0..5].copy_from_slice(dq.as_slice());
                 dy[5..10].copy_from_slice(ddq.as_slice());
                 dy[10] = dq.dot(&tau);
