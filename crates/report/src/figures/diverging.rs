@@ -24,17 +24,7 @@ pub(crate) const FAILED: RGBColor = style::GREY;
 
 /// The colour of `f` ∈ [0, 1] on the RdBu map (clamped; non-finite is white).
 pub(crate) fn rdbu(f: f64) -> RGBColor {
-    let f = if f.is_finite() {
-        f.clamp(0.0, 1.0)
-    } else {
-        0.5
-    };
-    let x = f * (RDBU.len() - 1) as f64;
-    let i = (x.floor() as usize).min(RDBU.len() - 2);
-    let w = x - i as f64;
-    let (a, b) = (RDBU[i], RDBU[i + 1]);
-    let mix = |p: u8, q: u8| (p as f64 + w * (q as f64 - p as f64)).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    super::heat::colour_map(&RDBU, f, 0.5)
 }
 
 /// A two-slope colour scale: `lo ≤ 0 ≤ hi`, [lo, 0] → [0, 0.5] and [0, hi] → [0.5, 1].

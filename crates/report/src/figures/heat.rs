@@ -36,19 +36,25 @@ const VIRIDIS: [(u8, u8, u8); 9] = [
     (0xFD, 0xE7, 0x25),
 ];
 
-/// The colour of `f` ∈ [0, 1] on the viridis map (clamped).
-pub(crate) fn viridis(f: f64) -> RGBColor {
+/// The colour of `f` ∈ [0, 1] on a colour map given by equally spaced stops, linearly
+/// interpolated (clamped; a non-finite `f` is drawn at `non_finite`).
+pub(crate) fn colour_map(stops: &[(u8, u8, u8)], f: f64, non_finite: f64) -> RGBColor {
     let f = if f.is_finite() {
         f.clamp(0.0, 1.0)
     } else {
-        0.0
+        non_finite
     };
-    let x = f * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
+    let x = f * (stops.len() - 1) as f64;
+    let i = (x.floor() as usize).min(stops.len() - 2);
     let w = x - i as f64;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
+    let (a, b) = (stops[i], stops[i + 1]);
     let mix = |p: u8, q: u8| (p as f64 + w * (q as f64 - p as f64)).round() as u8;
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// The colour of `f` ∈ [0, 1] on the viridis map (clamped).
+pub(crate) fn viridis(f: f64) -> RGBColor {
+    colour_map(&VIRIDIS, f, 0.0)
 }
 
 /// Whether text on `c` should be white (dark background).
