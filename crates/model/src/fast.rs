@@ -99,7 +99,7 @@ pub fn sin_cos5(q: &[f64; 5]) -> ([f64; 5], [f64; 5]) {
     (s, c)
 }
 
-/// Solves A x = b for symmetric positive definite A by A = L Lᵀ, reading only the lower
+/// Solves A x = b for symmetric positive definite A by A = L D Lᵀ, reading only the lower
 /// triangle of A. `None` when a pivot is not positive (A not numerically positive definite,
 /// or NaN).
 #[inline]
@@ -109,45 +109,49 @@ pub fn cholesky_solve(a: &Matrix5, b: &Vector5) -> Option<Vector5> {
 }
 
 /// [`cholesky_solve`] on arrays: `a[i][j]` for j ≤ i is the lower triangle (the rest is
-/// ignored), overwritten by L.
+/// ignored). Square-root-free Cholesky, A = L D Lᵀ with unit lower L: the same operation
+/// count as L Lᵀ without the five square roots, which sit on the factorisation's critical
+/// path (each pivot waits for the previous one). `None` when a pivot is not positive.
 #[inline]
 #[allow(clippy::needless_range_loop)] // index loops mirror the textbook algorithm
 pub fn cholesky_solve_lower(mut a: [[f64; 5]; 5], b: [f64; 5]) -> Option<[f64; 5]> {
-    let mut inv_diag = [0.0f64; 5];
+    // After column j: a[i][j] = L_ij (i > j), inv_d[j] = 1/D_jj, ld[i][j] = L_ij D_jj.
+    let mut inv_d = [0.0f64; 5];
+    let mut ld = [[0.0f64; 5]; 5];
     for j in 0..5 {
-        let mut d = a[j][j];
+        let mut p = a[j][j];
         for k in 0..j {
-            d -= a[j][k] * a[j][k];
+            p -= ld[j][k] * a[j][k];
         }
-        if d.is_nan() || d <= 0.0 {
+        if p.is_nan() || p <= 0.0 {
             return None;
         }
-        inv_diag[j] = 1.0 / d.sqrt();
+        inv_d[j] = 1.0 / p;
         for i in j + 1..5 {
             let mut v = a[i][j];
             for k in 0..j {
-                v -= a[i][k] * a[j][k];
+                v -= ld[i][k] * a[j][k];
             }
-            a[i][j] = v * inv_diag[j];
+            ld[i][j] = v;
+            a[i][j] = v * inv_d[j];
         }
     }
-    // L y = b
+    // L y = b (unit diagonal), then D z = y, then Lᵀ x = z.
     let mut y = [0.0f64; 5];
     for i in 0..5 {
         let mut v = b[i];
         for k in 0..i {
             v -= a[i][k] * y[k];
         }
-        y[i] = v * inv_diag[i];
+        y[i] = v;
     }
-    // Lᵀ x = y
     let mut x = [0.0f64; 5];
     for i in (0..5).rev() {
-        let mut v = y[i];
+        let mut v = y[i] * inv_d[i];
         for k in i + 1..5 {
             v -= a[k][i] * x[k];
         }
-        x[i] = v * inv_diag[i];
+        x[i] = v;
     }
     Some(x)
 }
