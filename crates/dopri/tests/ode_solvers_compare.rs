@@ -31,6 +31,36 @@ impl<P: Problem<2>> System<f64, Vector2<f64>> for Wrap2<P> {
     }
 }
 
+/// ode_solvers' Dopri5 on `sys` from 0 to `tf` with Hairer's defaults (safety 0.9, β 0.04,
+/// step ratio 0.2–10, max step tf, HINIT, nmax 100000, nstiff 1000), Sparse output.
+fn theirs<const D: usize, S: System<f64, ode_solvers::SVector<f64, D>>>(
+    sys: S,
+    tf: f64,
+    y0: ode_solvers::SVector<f64, D>,
+    tol: f64,
+) -> ode_solvers::dop_shared::Stats {
+    ode_solvers::Dopri5::from_param(
+        sys,
+        0.0,
+        tf,
+        0.0,
+        y0,
+        tol,
+        tol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        tf,
+        0.0,
+        100_000,
+        1000,
+        OutputType::Sparse,
+    )
+    .integrate()
+    .unwrap()
+}
+
 fn compare(name: &str, ours: dopri::Stats, theirs: ode_solvers::dop_shared::Stats) {
     println!("{name}: ours {ours:?}; ode_solvers {theirs:?}");
     assert_eq!(
@@ -55,25 +85,11 @@ fn arenstorf_and_kepler_take_the_same_steps_as_ode_solvers() {
         let ours = solve(&p, &Options::default().rtol(tol).atol(tol).dense(false))
             .unwrap()
             .stats();
-        let mut st = ode_solvers::Dopri5::from_param(
-            Wrap4(p),
-            0.0,
-            p.tf(),
-            0.0,
-            Vector4::from(p.y0()),
-            tol,
-            tol,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            p.tf(),
-            0.0,
-            100_000,
-            1000,
-            OutputType::Sparse,
+        compare(
+            &format!("arenstorf {tol:e}"),
+            ours,
+            theirs(Wrap4(p), p.tf(), Vector4::from(p.y0()), tol),
         );
-        compare(&format!("arenstorf {tol:e}"), ours, st.integrate().unwrap());
     }
     for e in [0.1, 0.5, 0.9] {
         let p = Kepler::new(Some(e), None).unwrap();
@@ -81,25 +97,11 @@ fn arenstorf_and_kepler_take_the_same_steps_as_ode_solvers() {
         let ours = solve(&p, &Options::default().rtol(tol).atol(tol).dense(false))
             .unwrap()
             .stats();
-        let mut st = ode_solvers::Dopri5::from_param(
-            Wrap4(p),
-            0.0,
-            p.tf(),
-            0.0,
-            Vector4::from(p.y0()),
-            tol,
-            tol,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            p.tf(),
-            0.0,
-            100_000,
-            1000,
-            OutputType::Sparse,
+        compare(
+            &format!("kepler e = {e}"),
+            ours,
+            theirs(Wrap4(p), p.tf(), Vector4::from(p.y0()), tol),
         );
-        compare(&format!("kepler e = {e}"), ours, st.integrate().unwrap());
     }
 }
 
@@ -109,48 +111,20 @@ fn harmonic_and_van_der_pol_take_the_same_steps_as_ode_solvers() {
     let ours = solve(&h, &Options::default().rtol(1e-7).atol(1e-7))
         .unwrap()
         .stats();
-    let mut st = ode_solvers::Dopri5::from_param(
-        Wrap2(h),
-        0.0,
-        h.tf(),
-        0.0,
-        Vector2::from(h.y0()),
-        1e-7,
-        1e-7,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        h.tf(),
-        0.0,
-        100_000,
-        1000,
-        OutputType::Sparse,
+    compare(
+        "harmonic",
+        ours,
+        theirs(Wrap2(h), h.tf(), Vector2::from(h.y0()), 1e-7),
     );
-    compare("harmonic", ours, st.integrate().unwrap());
     // Van der Pol with ε = 0.1 (non-stiff enough that ode_solvers' stiffness error, raised
     // where this crate only warns by default, does not fire).
     let v = VanDerPol::new(Some(0.1), Some(2.0)).unwrap();
     let ours = solve(&v, &Options::default().rtol(1e-6).atol(1e-6))
         .unwrap()
         .stats();
-    let mut st = ode_solvers::Dopri5::from_param(
-        Wrap2(v),
-        0.0,
-        v.tf(),
-        0.0,
-        Vector2::from(v.y0()),
-        1e-6,
-        1e-6,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        v.tf(),
-        0.0,
-        100_000,
-        1000,
-        OutputType::Sparse,
+    compare(
+        "vdp eps 0.1",
+        ours,
+        theirs(Wrap2(v), v.tf(), Vector2::from(v.y0()), 1e-6),
     );
-    compare("vdp eps 0.1", ours, st.integrate().unwrap());
 }
