@@ -8,7 +8,8 @@ use crate::events::{brent, crossing};
 use crate::solution::{DenseStore, interp};
 use crate::tableau::*;
 use crate::{
-    Error, Event, EventHit, Options, Output, Solution, State, Stats, Stiffness, Tolerance,
+    Arithmetic, Error, Event, EventHit, Options, Output, Solution, State, Stats, Stiffness,
+    Tolerance,
 };
 
 /// Tolerances resolved for a problem of `n` components.
@@ -137,6 +138,54 @@ pub fn integrate<S: State, F: FnMut(f64, &S, &mut S)>(
 /// output, reported in time order in [`Solution::events`]; a terminal event ends the
 /// solution exactly at its zero (the final state is the dense value there).
 pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
+    f: F,
+    t0: f64,
+    y0: &S,
+    tf: f64,
+    opts: &Options,
+    events: &mut [Event<'_, S>],
+) -> Result<Solution<S>, Error> {
+    match opts.arithmetic {
+        Arithmetic::Hairer => dopcor::<true, false, S, F>(f, t0, y0, tf, opts, events),
+        Arithmetic::Fast => {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU has FMA (checked just above), the only feature the
+                // function is compiled for beyond the target's baseline.
+                return unsafe { dopcor_fast_fma(f, t0, y0, tf, opts, events) };
+            }
+            if cfg!(target_arch = "aarch64") {
+                // FMA is part of the aarch64 baseline.
+                return dopcor::<false, true, S, F>(f, t0, y0, tf, opts, events);
+            }
+            dopcor::<false, false, S, F>(f, t0, y0, tf, opts, events)
+        }
+    }
+}
+
+/// [`Arithmetic::Fast`] compiled for CPUs with fused multiply-add, which shortens each stage's
+/// wait on the previous one from a multiplication and an addition to one FMA.
+///
+/// # Safety
+/// Call only on a CPU with the `fma` feature.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+unsafe fn dopcor_fast_fma<S: State, F: FnMut(f64, &S, &mut S)>(
+    f: F,
+    t0: f64,
+    y0: &S,
+    tf: f64,
+    opts: &Options,
+    events: &mut [Event<'_, S>],
+) -> Result<Solution<S>, Error> {
+    dopcor::<false, true, S, F>(f, t0, y0, tf, opts, events)
+}
+
+/// Hairer's `DOPCOR`. `HAIRER` selects [`Arithmetic::Hairer`] (`dopri5.f`'s operations in
+/// its order) or [`Arithmetic::Fast`]; the two are compiled separately, so the choice costs
+/// nothing inside the step loop.
+#[inline(always)]
+fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut S)>(
     mut f: F,
     t0: f64,
     y0: &S,
@@ -250,6 +299,15 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
     let simple = events.is_empty() && rec.dense.is_none() && !times_mode && refine == 1;
 
     let mut facold: f64 = 1.0e-4;
+    // The log-domain step control of `Arithmetic::Fast`: ln FACOLD, and the part of the
+    // exponent that does not depend on the current step, ln(SAFE·√n) + β ln FACOLD.
+    const LN_FACOLD_MIN: f64 = -9.210_340_371_976_184; // ln 1e-4
+    let inv_n = 1.0 / n as f64;
+    let half_ln_inv_n = 0.5 * inv_n.ln();
+    let half_expo1 = 0.5 * expo1;
+    let ln_safe_n = safe.ln() - expo1 * half_ln_inv_n;
+    let mut ln_facold = LN_FACOLD_MIN;
+    let mut ln_facold_term = ln_safe_n + beta * ln_facold;
     let mut stiff_countdown = nstiff; // NACCPT mod NSTIFF == 0 when it reaches 0
     let mut reject = false;
     let mut last = false;
@@ -277,152 +335,78 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
         }
         stats.nstep += 1;
 
-        // The stages, in Hairer's order of operations.
-        {
-            let (ys, k1s) = (&y.as_slice()[..n], &k1.as_slice()[..n]);
-            let y1s = &mut y1.as_mut_slice()[..n];
-            for i in 0..n {
-                y1s[i] = ys[i] + h * A21 * k1s[i];
-            }
-        }
+        // The six stages. `y1` holds each stage's argument in turn (the 5th-order solution
+        // last); `ysti` keeps stage 6's for the stiffness test.
+        let hc = StageCoefficients::new::<HAIRER>(h);
+        stage::<HAIRER, FMA, 1, S>(&mut y1, &y, h, &hc.a2, [&k1], n);
         f(x + C2 * h, &y1, &mut k2);
         // FACOLD**BETA does not depend on this step: computing it here, between stages, lets
         // it overlap the latency of the stage evaluations instead of delaying the next step
         // (same value as Hairer's, bit for bit; it is ~10 % of a step for small systems).
-        let facold_beta = facold.powf(beta);
-        {
-            let (ys, k1s, k2s) = (&y.as_slice()[..n], &k1.as_slice()[..n], &k2.as_slice()[..n]);
-            let y1s = &mut y1.as_mut_slice()[..n];
-            for i in 0..n {
-                y1s[i] = ys[i] + h * (A31 * k1s[i] + A32 * k2s[i]);
-            }
-        }
+        let facold_beta = if HAIRER { facold.powf(beta) } else { 0.0 };
+        stage::<HAIRER, FMA, 2, S>(&mut y1, &y, h, &hc.a3, [&k1, &k2], n);
         f(x + C3 * h, &y1, &mut k3);
-        {
-            let (ys, k1s, k2s, k3s) = (
-                &y.as_slice()[..n],
-                &k1.as_slice()[..n],
-                &k2.as_slice()[..n],
-                &k3.as_slice()[..n],
-            );
-            let y1s = &mut y1.as_mut_slice()[..n];
-            for i in 0..n {
-                y1s[i] = ys[i] + h * (A41 * k1s[i] + A42 * k2s[i] + A43 * k3s[i]);
-            }
-        }
+        stage::<HAIRER, FMA, 3, S>(&mut y1, &y, h, &hc.a4, [&k1, &k2, &k3], n);
         f(x + C4 * h, &y1, &mut k4);
-        {
-            let (ys, k1s, k2s, k3s, k4s) = (
-                &y.as_slice()[..n],
-                &k1.as_slice()[..n],
-                &k2.as_slice()[..n],
-                &k3.as_slice()[..n],
-                &k4.as_slice()[..n],
-            );
-            let y1s = &mut y1.as_mut_slice()[..n];
-            for i in 0..n {
-                y1s[i] = ys[i] + h * (A51 * k1s[i] + A52 * k2s[i] + A53 * k3s[i] + A54 * k4s[i]);
-            }
-        }
+        stage::<HAIRER, FMA, 4, S>(&mut y1, &y, h, &hc.a5, [&k1, &k2, &k3, &k4], n);
         f(x + C5 * h, &y1, &mut k5);
-        {
-            let (ys, k1s, k2s, k3s, k4s, k5s) = (
-                &y.as_slice()[..n],
-                &k1.as_slice()[..n],
-                &k2.as_slice()[..n],
-                &k3.as_slice()[..n],
-                &k4.as_slice()[..n],
-                &k5.as_slice()[..n],
-            );
-            let yss = &mut ysti.as_mut_slice()[..n];
-            for i in 0..n {
-                yss[i] = ys[i]
-                    + h * (A61 * k1s[i]
-                        + A62 * k2s[i]
-                        + A63 * k3s[i]
-                        + A64 * k4s[i]
-                        + A65 * k5s[i]);
-            }
-        }
+        stage::<HAIRER, FMA, 5, S>(&mut ysti, &y, h, &hc.a6, [&k1, &k2, &k3, &k4, &k5], n);
         let xph = x + h;
         f(xph, &ysti, &mut k6);
-        {
-            let (ys, k1s, k3s, k4s, k5s, k6s) = (
-                &y.as_slice()[..n],
-                &k1.as_slice()[..n],
-                &k3.as_slice()[..n],
-                &k4.as_slice()[..n],
-                &k5.as_slice()[..n],
-                &k6.as_slice()[..n],
-            );
-            let y1s = &mut y1.as_mut_slice()[..n];
-            for i in 0..n {
-                y1s[i] = ys[i]
-                    + h * (A71 * k1s[i]
-                        + A73 * k3s[i]
-                        + A74 * k4s[i]
-                        + A75 * k5s[i]
-                        + A76 * k6s[i]);
-            }
-        }
+        stage::<HAIRER, FMA, 5, S>(&mut y1, &y, h, &hc.a7, [&k1, &k3, &k4, &k5, &k6], n);
         f(xph, &y1, &mut k7);
         stats.nfev += 6;
         f_calls += 6;
 
-        // Error estimate: RMS of e_i / sk_i.
-        let err = {
-            let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
-            let (k1s, k3s, k4s, k5s, k6s, k7s) = (
-                &k1.as_slice()[..n],
-                &k3.as_slice()[..n],
-                &k4.as_slice()[..n],
-                &k5.as_slice()[..n],
-                &k6.as_slice()[..n],
-                &k7.as_slice()[..n],
-            );
-            let mut err = 0.0;
-            macro_rules! accumulate {
-                ($sk:expr) => {
-                    for i in 0..n {
-                        let e = (E1 * k1s[i]
-                            + E3 * k3s[i]
-                            + E4 * k4s[i]
-                            + E5 * k5s[i]
-                            + E6 * k6s[i]
-                            + E7 * k7s[i])
-                            * h;
-                        let sk = $sk(i, ys[i].abs().max(y1s[i].abs()));
-                        err += (e / sk) * (e / sk);
-                    }
-                };
-            }
-            match &tol {
-                Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
-                Tol::Vector(a, r) => {
-                    let (a, r) = (&a[..n], &r[..n]);
-                    accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
-                }
-                Tol::Mixed(a, r) => {
-                    let (a, r) = (&a[..n], &r[..n]);
-                    accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
-                }
-            }
-            (err / n as f64).sqrt()
-        };
-        nonfinite = !err.is_finite();
-
-        let accepted = if fixed.is_some() {
-            !nonfinite
+        // Error estimate and the step-size factor. Hairer: ERR = sqrt(1/n Σ (e_i/sk_i)²),
+        // FAC11 = ERR**EXPO1, FAC = MAX(FACC2, MIN(FACC1, FAC11/FACOLD**BETA/SAFE)),
+        // HNEW = H/FAC; after a rejection HNEW = H/MIN(FACC1, FAC11/SAFE).
+        let (accepted, mut hnew);
+        if HAIRER {
+            let err = error_norm(&tol, &y, &y1, &hc.e, [&k1, &k3, &k4, &k5, &k6, &k7], h, n);
+            nonfinite = !err.is_finite();
+            accepted = if fixed.is_some() {
+                !nonfinite
+            } else {
+                err <= 1.0
+            };
+            let fac11 = err.powf(expo1);
+            hnew = if accepted {
+                facold = err.max(1.0e-4);
+                h / facc2.max(facc1.min(fac11 / facold_beta / safe))
+            } else {
+                h / facc1.min(fac11 / safe)
+            };
         } else {
-            err <= 1.0
-        };
-        // Hairer: FAC11 = ERR**EXPO1; FAC = FAC11/FACOLD**BETA; FAC = MAX(FACC2, MIN(FACC1, FAC/SAFE)).
-        let fac11 = err.powf(expo1);
-        let fac = facc2.max(facc1.min(fac11 / facold_beta / safe));
-        let mut hnew = h / fac;
+            // The same quantities in the log domain, from one logarithm and one exponential
+            // (`pow` costs both and more, and the square root and three divisions go):
+            // ln err = (ln Σ − ln n)/2, and H/FAC = H·exp(ln SAFE + β ln FACOLD − EXPO1 ln err),
+            // clamped to [fac_min, fac_max]. The step is accepted when Σ/n ≤ 1 + ε: for a
+            // correctly rounded square root (IEEE 754) that is exactly √(Σ/n) ≤ 1.
+            let sum = error_sum::<FMA, S>(&tol, &y, &y1, &hc.e, [&k1, &k3, &k4, &k5, &k6, &k7], n);
+            nonfinite = !sum.is_finite();
+            accepted = if fixed.is_some() {
+                !nonfinite
+            } else {
+                sum * inv_n <= 1.0 + f64::EPSILON
+            };
+            let ln_sum = sum.ln();
+            let ln_err = 0.5 * ln_sum + half_ln_inv_n;
+            hnew = if accepted {
+                let lf = if FMA {
+                    (-half_expo1).mul_add(ln_sum, ln_facold_term)
+                } else {
+                    ln_facold_term - half_expo1 * ln_sum
+                };
+                ln_facold = ln_err.max(LN_FACOLD_MIN);
+                ln_facold_term = ln_safe_n + beta * ln_facold;
+                h * lf.exp().clamp(opts.fac_min, opts.fac_max)
+            } else {
+                h * (ln_safe_n - half_expo1 * ln_sum).exp().max(opts.fac_min)
+            };
+        }
 
         if accepted {
-            facold = err.max(1.0e-4);
             stats.naccept += 1;
             stiff_countdown = stiff_countdown.saturating_sub(1);
 
@@ -493,7 +477,6 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             }
             reject = false;
         } else {
-            hnew = h / facc1.min(fac11 / safe);
             reject = true;
             if stats.naccept >= 1 {
                 stats.nreject += 1;
@@ -659,6 +642,183 @@ impl<S: State> Recorder<'_, S> {
     }
 }
 
+/// The step's Runge–Kutta coefficients `a` (rows 2–7) and error weights `e`: as printed for
+/// [`Arithmetic::Hairer`], which multiplies by `h` after summing, and premultiplied by `h` for
+/// [`Arithmetic::Fast`] (row 2 stays as printed in both: `dopri5.f` already multiplies
+/// `H*A21` first).
+struct StageCoefficients {
+    a2: [f64; 1],
+    a3: [f64; 2],
+    a4: [f64; 3],
+    a5: [f64; 4],
+    a6: [f64; 5],
+    a7: [f64; 5],
+    e: [f64; 6],
+}
+
+impl StageCoefficients {
+    #[inline(always)]
+    fn new<const HAIRER: bool>(h: f64) -> Self {
+        let s = if HAIRER { 1.0 } else { h };
+        StageCoefficients {
+            a2: [A21],
+            a3: [A31, A32].map(|a| a * s),
+            a4: [A41, A42, A43].map(|a| a * s),
+            a5: [A51, A52, A53, A54].map(|a| a * s),
+            a6: [A61, A62, A63, A64, A65].map(|a| a * s),
+            a7: [A71, A73, A74, A75, A76].map(|a| a * s),
+            e: [E1, E3, E4, E5, E6, E7].map(|e| e * s),
+        }
+    }
+}
+
+/// One stage argument `out = y + h Σ_j a_j k_j`.
+///
+/// [`Arithmetic::Hairer`] evaluates `y + h·(a_1 k_1 + … + a_M k_M)` as `dopri5.f` does
+/// (the one-term row as `y + (h·a_1)·k_1`, in both arithmetics). [`Arithmetic::Fast`] takes coefficients already multiplied by `h` and
+/// sums `((y + a_1 k_1) + …) + a_M k_M`: everything but the last term is ready before the
+/// previous stage's evaluation ends, so a stage waits one multiply-add on it instead of
+/// two multiplications and two additions.
+#[inline(always)]
+fn stage<const HAIRER: bool, const FMA: bool, const M: usize, S: State>(
+    out: &mut S,
+    y: &S,
+    h: f64,
+    a: &[f64; M],
+    k: [&S; M],
+    n: usize,
+) {
+    let ys = &y.as_slice()[..n];
+    let k = k.map(|v| &v.as_slice()[..n]);
+    let out = &mut out.as_mut_slice()[..n];
+    if M == 1 {
+        // Row 2 as `dopri5.f` writes it, Y(I)+H*A21*K1(I), which Fortran evaluates as
+        // (H·A21)·K1(I); fused where Fast has FMA.
+        let ha = h * a[0];
+        for i in 0..n {
+            out[i] = if FMA {
+                ha.mul_add(k[0][i], ys[i])
+            } else {
+                ys[i] + ha * k[0][i]
+            };
+        }
+    } else if HAIRER {
+        for i in 0..n {
+            let mut acc = a[0] * k[0][i];
+            for j in 1..M {
+                acc += a[j] * k[j][i];
+            }
+            out[i] = ys[i] + h * acc;
+        }
+    } else {
+        for i in 0..n {
+            let mut acc = ys[i];
+            for j in 0..M {
+                acc = if FMA {
+                    a[j].mul_add(k[j][i], acc)
+                } else {
+                    acc + a[j] * k[j][i]
+                };
+            }
+            out[i] = acc;
+        }
+    }
+}
+
+/// Hairer's error norm `sqrt(1/n Σ (e_i/sk_i)²)` with `e = h Σ e_j k_j` and
+/// `sk_i = atol_i + rtol_i·max(|y_i|, |y1_i|)`, in `dopri5.f`'s order of operations.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn error_norm<S: State>(
+    tol: &Tol,
+    y: &S,
+    y1: &S,
+    e: &[f64; 6],
+    k: [&S; 6],
+    h: f64,
+    n: usize,
+) -> f64 {
+    let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
+    let k = k.map(|v| &v.as_slice()[..n]);
+    let mut err = 0.0;
+    macro_rules! accumulate {
+        ($sk:expr) => {
+            for i in 0..n {
+                let ei = (e[0] * k[0][i]
+                    + e[1] * k[1][i]
+                    + e[2] * k[2][i]
+                    + e[3] * k[3][i]
+                    + e[4] * k[4][i]
+                    + e[5] * k[5][i])
+                    * h;
+                let sk = $sk(i, ys[i].abs().max(y1s[i].abs()));
+                err += (ei / sk) * (ei / sk);
+            }
+        };
+    }
+    match tol {
+        Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
+        Tol::Vector(a, r) => {
+            let (a, r) = (&a[..n], &r[..n]);
+            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+        }
+        Tol::Mixed(a, r) => {
+            let (a, r) = (&a[..n], &r[..n]);
+            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+        }
+    }
+    (err / n as f64).sqrt()
+}
+
+/// [`Arithmetic::Fast`]'s `Σ (e_i/sk_i)²` (no `1/n`, no square root), arranged so that the
+/// sum waits on the last stage `k7` for one multiply-add, a square and the additions of a
+/// four-way tree: with `e` premultiplied by `h`, `e_i/sk_i = P_i + (e_7/sk_i)·k7_i` where
+/// `P_i = (Σ_{j<7} e_j k_j,i)/sk_i` and `1/sk_i` are ready before `k7` is.
+#[inline(always)]
+fn error_sum<const FMA: bool, S: State>(
+    tol: &Tol,
+    y: &S,
+    y1: &S,
+    e: &[f64; 6],
+    k: [&S; 6],
+    n: usize,
+) -> f64 {
+    let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
+    let k = k.map(|v| &v.as_slice()[..n]);
+    let mut acc = [0.0f64; 4];
+    macro_rules! accumulate {
+        ($sk:expr) => {
+            for i in 0..n {
+                let rsk = 1.0 / $sk(i, ys[i].abs().max(y1s[i].abs()));
+                let p = e[0] * k[0][i]
+                    + e[1] * k[1][i]
+                    + e[2] * k[2][i]
+                    + e[3] * k[3][i]
+                    + e[4] * k[4][i];
+                if FMA {
+                    let q = e[5].mul_add(k[5][i], p) * rsk;
+                    acc[i % 4] = q.mul_add(q, acc[i % 4]);
+                } else {
+                    let q = (p + e[5] * k[5][i]) * rsk;
+                    acc[i % 4] += q * q;
+                }
+            }
+        };
+    }
+    match tol {
+        Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
+        Tol::Vector(a, r) => {
+            let (a, r) = (&a[..n], &r[..n]);
+            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+        }
+        Tol::Mixed(a, r) => {
+            let (a, r) = (&a[..n], &r[..n]);
+            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
 /// Sums of Hairer's stiffness estimate `h·λ ≈ h·sqrt(Σ(k7 − k6)² / Σ(y_new − y_stage6)²)`.
 #[inline(never)]
 fn stiffness_sums<S: State>(k7: &S, k6: &S, y1: &S, ysti: &S, n: usize) -> (f64, f64) {
@@ -695,5 +855,59 @@ fn continuous_extension<S: State>(con: &mut [f64], h: f64, y: &S, y1: &S, k: [&S
         c2[i] = bspl;
         c3[i] = -h * k7[i] + ydiff - bspl;
         c4[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problems::{Arenstorf, Problem};
+
+    /// Both builds of [`Arithmetic::Fast`] (with and without FMA; a machine runs only one
+    /// through the public API) take Hairer's steps on the benchmark's orbit and agree with
+    /// it far inside its global error (~7e-5 at 1e-8: the moon amplifies rounding and
+    /// truncation alike; measured differences ≤ 1e-10, bound 1e-8).
+    #[test]
+    fn fast_with_and_without_fma_take_hairers_steps() {
+        let p = Arenstorf::default();
+        let opts = Options::default().rtol(1e-8).atol(1e-8).dense(false);
+        let f = |t: f64, y: &[f64; 4], dy: &mut [f64; 4]| p.rhs(t, y, dy);
+        let run = |sol: Result<Solution<[f64; 4]>, Error>| {
+            let sol = sol.unwrap();
+            (sol.stats(), *sol.last().1)
+        };
+        let hairer = run(dopcor::<true, false, _, _>(
+            f,
+            0.0,
+            &p.y0(),
+            p.tf(),
+            &opts,
+            &mut [],
+        ));
+        let plain = run(dopcor::<false, false, _, _>(
+            f,
+            0.0,
+            &p.y0(),
+            p.tf(),
+            &opts,
+            &mut [],
+        ));
+        assert_eq!(plain.0, hairer.0);
+        for i in 0..4 {
+            assert!((plain.1[i] - hairer.1[i]).abs() < 1e-8, "component {i}");
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has FMA.
+            let fused = run(unsafe { dopcor_fast_fma(f, 0.0, &p.y0(), p.tf(), &opts, &mut []) });
+            assert_eq!(fused.0, hairer.0);
+            for i in 0..4 {
+                assert!((fused.1[i] - hairer.1[i]).abs() < 1e-8, "component {i}");
+            }
+            // Three different computations.
+            assert_ne!(fused.1.map(f64::to_bits), plain.1.map(f64::to_bits));
+            assert_ne!(fused.1.map(f64::to_bits), hairer.1.map(f64::to_bits));
+        }
+        assert_ne!(plain.1.map(f64::to_bits), hairer.1.map(f64::to_bits));
     }
 }

@@ -17,7 +17,11 @@
 //!   `(t + 1.01 h − tf)·dir > 0`; `max_steps` (NMAX); step too small when `0.1|h| ≤ uround·|t|`;
 //! * Hairer's stiffness test every `nstiff` accepted steps (reported as a warning,
 //!   [`Solution::stiff_at`], or as [`Error::Stiff`], see [`Stiffness`]);
-//! * statistics counted as Hairer counts them (see [`Stats`]).
+//! * statistics counted as Hairer counts them (see [`Stats`]);
+//! * by default `dopri5.f`'s floating-point operations in its order, bit for bit
+//!   ([`Arithmetic::Hairer`]); [`Arithmetic::Fast`] arranges the same formulas for speed
+//!   (~25 % faster on small systems) at the price of rounding differences that can change the
+//!   steps where rounding decides them.
 //!
 //! On top: Shampine's continuous extension (Hairer's `CONTD5`) for value and derivative
 //! anywhere in the interval ([`Solution::eval`]), output at chosen times or refined
@@ -42,6 +46,6 @@ pub use error::Error;
 pub use events::{Direction, Event, EventHit};
 pub use integrate::{integrate, integrate_with_events};
 pub use ode45::{Ode45Options, ode45, ode45_with_events};
-pub use options::{Options, Output, Stiffness, Tolerance};
+pub use options::{Arithmetic, Options, Output, Stiffness, Tolerance};
 pub use solution::{Solution, Stats};
 pub use state::State;

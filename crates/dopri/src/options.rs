@@ -84,6 +84,38 @@ pub enum Stiffness {
     Ignore,
 }
 
+/// How a step's floating-point operations are arranged: both compute the same formulas
+/// (Hairer's stages, error norm and step-size rule) and differ only in rounding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Arithmetic {
+    /// `dopri5.f`'s operations in its order (default): bit for bit what the Fortran code
+    /// computes when compiled without fused multiply-add or extended precision, so the step
+    /// sizes, and with them the accepted and rejected steps, are Hairer's in every regime —
+    /// also where the error estimate is dominated by rounding (tiny first steps, tiny
+    /// `atol`) or where the step size is limited by stability (stiff stretches), places at
+    /// which any change in the last bits changes later steps.
+    #[default]
+    Hairer,
+    /// Arranged for a short chain of dependent operations per step: stage sums with `h`
+    /// folded into the coefficients and the newest stage added last (by fused multiply-add
+    /// where the CPU has it: x86-64 with FMA, detected at run time, and aarch64), the error
+    /// sum without its square root, and the step-size factor `err^{0.2−0.75β}/facold^β` from
+    /// one logarithm and one exponential instead of two `pow`, a square root and three
+    /// divisions. About 25 % faster than [`Arithmetic::Hairer`] on small non-stiff systems
+    /// (`cargo bench -p dopri --bench arenstorf`). The results differ from Hairer's by
+    /// rounding, and between CPUs with and without FMA.
+    ///
+    /// It takes Hairer's steps on every published run this crate reproduces and on
+    /// well-conditioned problems, but not always where the error estimate is rounding noise
+    /// or the step size is limited by stability: of 3772 runs of the reference problems
+    /// (tolerances 1e-2 to 1e-12, `atol/rtol` from 1e-3 to 10;
+    /// `cargo run --release -p dopri --example arithmetic_scan`) 129 (3.4 %) took a different
+    /// number of steps: 84 of 2296 for Van der Pol (stiff for small ε), 39 of 328 for
+    /// Arenstorf (most with `atol = 1e-3·rtol`), 6 of 820 for Kepler, none for the
+    /// oscillator and y' = −50(y − cos t).
+    Fast,
+}
+
 /// Which points the solution's `times()`/`states()` hold.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub enum Output {
@@ -125,6 +157,7 @@ pub struct Options {
     pub(crate) dense: bool,
     pub(crate) output: Output,
     pub(crate) fixed_step: Option<f64>,
+    pub(crate) arithmetic: Arithmetic,
 }
 
 impl Default for Options {
@@ -145,6 +178,7 @@ impl Default for Options {
             dense: true,
             output: Output::Steps,
             fixed_step: None,
+            arithmetic: Arithmetic::Hairer,
         }
     }
 }
@@ -233,6 +267,13 @@ impl Options {
     /// stretched or cut onto `tf` by Hairer's rule. For order tests.
     pub fn fixed_step(mut self, h: f64) -> Self {
         self.fixed_step = Some(h);
+        self
+    }
+    /// How the step's arithmetic is arranged (default [`Arithmetic::Hairer`], `dopri5.f` bit
+    /// for bit; [`Arithmetic::Fast`] is ~20 % faster on small systems but may take other
+    /// steps where rounding decides them).
+    pub fn arithmetic(mut self, a: Arithmetic) -> Self {
+        self.arithmetic = a;
         self
     }
 

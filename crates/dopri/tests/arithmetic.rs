@@ -1,0 +1,265 @@
+//! The two arithmetics, [`Arithmetic::Hairer`] (default) and [`Arithmetic::Fast`]: the same
+//! steps and answers up to rounding where the steps are not decided by rounding, the same
+//! handling of the special cases, and really different arithmetic (not the same code twice).
+//! The published runs are checked under both in `published.rs`.
+
+use dopri::problems::{self, ProblemOptions};
+use dopri::{
+    Arithmetic, Direction, Error, Event, Options, Stats, integrate, integrate_with_events,
+};
+
+fn osc(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+    dy[0] = y[1];
+    dy[1] = -y[0];
+}
+
+fn both(opts: &Options) -> [Options; 2] {
+    [
+        opts.clone().arithmetic(Arithmetic::Hairer),
+        opts.clone().arithmetic(Arithmetic::Fast),
+    ]
+}
+
+#[test]
+fn hairer_is_the_default() {
+    let a = integrate(osc, 0.0, &[1.0, 0.0], 10.0, &Options::default()).unwrap();
+    let b = integrate(
+        osc,
+        0.0,
+        &[1.0, 0.0],
+        10.0,
+        &Options::default().arithmetic(Arithmetic::Hairer),
+    )
+    .unwrap();
+    assert_eq!(a.last().1.map(f64::to_bits), b.last().1.map(f64::to_bits));
+}
+
+#[test]
+fn fast_takes_the_same_steps_on_well_conditioned_problems_and_differs_only_by_rounding() {
+    // Non-stiff problems with rtol = atol, where the error estimate is far above rounding
+    // noise: the benchmark's Arenstorf orbit (1e-8) and its neighbours, Kepler, the
+    // oscillator and the decay towards cos t. (The scan in
+    // `cargo run --release -p dopri --example arithmetic_scan` found no difference for these.)
+    let runs: [(&str, ProblemOptions, f64); 9] = [
+        ("arenstorf", ProblemOptions::default(), 1e-6),
+        ("arenstorf", ProblemOptions::default(), 1e-8),
+        ("arenstorf", ProblemOptions::default(), 1e-10),
+        ("kepler", ProblemOptions::default(), 1e-9),
+        (
+            "kepler",
+            ProblemOptions {
+                ecc: Some(0.9),
+                ..Default::default()
+            },
+            1e-7,
+        ),
+        ("harmonic", ProblemOptions::default(), 1e-12),
+        ("cosine-decay", ProblemOptions::default(), 1e-6),
+        (
+            "vdp",
+            ProblemOptions {
+                eps: Some(1.0),
+                ..Default::default()
+            },
+            1e-8,
+        ),
+        (
+            "vdp",
+            ProblemOptions {
+                eps: Some(0.1),
+                ..Default::default()
+            },
+            1e-6,
+        ),
+    ];
+    for (name, po, tol) in runs {
+        let [h, f] = both(&Options::default().rtol(tol).atol(tol));
+        let a = problems::run(name, &po, &h).unwrap();
+        let b = problems::run(name, &po, &f).unwrap();
+        assert_eq!(a.stats, b.stats, "{name} at {tol:e}");
+        // Rounding differences of ~1e-16 per step grow with the problem's conditioning,
+        // like the global error itself: Arenstorf's passages by the moon amplify both
+        // (at 1e-10 the global error is ~2e-6, the two answers differ by ~5e-10). So the
+        // difference is bounded by a hundredth of the global error (measured ≤ 6e-4 of it),
+        // or, where there is no exact solution (Van der Pol), by one tolerance unit.
+        let diff =
+            a.y.iter()
+                .zip(&b.y)
+                .map(|(p, q)| (p - q).abs())
+                .fold(0.0, f64::max);
+        let scale = a.y.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        let bound = match &a.exact {
+            Some(ex) => {
+                let global =
+                    a.y.iter()
+                        .zip(ex)
+                        .map(|(p, q)| (p - q).abs())
+                        .fold(0.0, f64::max);
+                0.01 * global.max(tol * scale)
+            }
+            None => tol * scale,
+        };
+        assert!(
+            diff <= bound,
+            "{name} at {tol:e}: answers differ by {diff:e} (bound {bound:e})"
+        );
+        // …but they are different computations: not the same bits.
+        assert_ne!(
+            a.y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            b.y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            "{name} at {tol:e}: Fast gave Hairer's bits"
+        );
+    }
+}
+
+#[test]
+fn a_zero_error_estimate_grows_the_step_by_fac_max_in_both() {
+    // y' = 0: every stage is exactly 0, so is the error estimate (ln 0 = −∞ in Fast's log
+    // domain). Hairer: FAC = FACC2, h grows ×10 per step up to max_step.
+    let f = |_t: f64, _y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = 0.0;
+    let opts = Options::default().h0(1e-6).dense(false);
+    let [h, fa] = both(&opts);
+    let a = integrate(f, 0.0, &[1.0], 1e3, &h).unwrap();
+    let b = integrate(f, 0.0, &[1.0], 1e3, &fa).unwrap();
+    assert_eq!(a.stats(), b.stats());
+    // Hairer divides by FACC2 = 1/10, Fast multiplies by 10: the times agree to rounding.
+    for (p, q) in a.times().iter().zip(b.times()) {
+        assert!((p - q).abs() <= 1e-14 * p.abs(), "{p} vs {q}");
+    }
+    // 1e-6 → 1e-5 → … → 1e2: steps of 1e-6·10^k, then the rest to 1e3 in steps ≤ max_step.
+    let t = a.times();
+    for k in 1..=8 {
+        let step = t[k] - t[k - 1];
+        let want = 1e-6 * 10f64.powi(k as i32 - 1);
+        assert!(
+            (step - want).abs() <= 1e-12 * want,
+            "step {k}: {step:e}, want {want:e}"
+        );
+    }
+    // y' = 0 keeps y exactly.
+    assert_eq!(b.last().1[0].to_bits(), 1.0f64.to_bits());
+}
+
+#[test]
+fn special_cases_are_handled_alike() {
+    for o in both(&Options::default()) {
+        // A right-hand side that turns NaN past t = 0.5.
+        let f = |t: f64, y: &[f64; 1], dy: &mut [f64; 1]| {
+            dy[0] = if t > 0.5 { f64::NAN } else { -y[0] }
+        };
+        match integrate(f, 0.0, &[1.0], 1.0, &o) {
+            Err(Error::NonFinite { t }) => assert!((t - 0.5).abs() < 1e-6, "t = {t}"),
+            other => panic!("{:?}: expected NonFinite, got {other:?}", o),
+        }
+        // Blow-up of y' = y² at t = 1.
+        let g = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = y[0] * y[0];
+        match integrate(g, 0.0, &[1.0], 2.0, &o.clone().rtol(1e-8).atol(1e-8)) {
+            Err(Error::StepTooSmall { t, .. }) | Err(Error::NonFinite { t }) => {
+                assert!((t - 1.0).abs() < 1e-6, "t = {t}")
+            }
+            other => panic!("expected StepTooSmall, got {other:?}"),
+        }
+        // Too many steps.
+        let r = integrate(
+            osc,
+            0.0,
+            &[1.0, 0.0],
+            100.0,
+            &o.clone().rtol(1e-10).atol(1e-10).max_steps(50),
+        );
+        assert!(matches!(r, Err(Error::TooManySteps { max: 50, .. })));
+    }
+}
+
+#[test]
+fn rejections_and_the_step_bounds_follow_hairer_in_fast_too() {
+    // A start far too large for y' = −50(y − cos t) (h0 = 1 against a time scale of 0.02)
+    // is rejected until it fits, by factors ≥ fac_min; then the step grows by ≤ fac_max per
+    // step and never right after a rejection. Same counts in both arithmetics.
+    let p = problems::cosine_decay(None).unwrap();
+    let run = |o: &Options| {
+        integrate(
+            |t, y: &[f64; 1], dy: &mut [f64; 1]| dopri::problems::Problem::rhs(&p, t, y, dy),
+            0.0,
+            &[0.0],
+            1.5,
+            &o.clone()
+                .rtol(1e-6)
+                .atol(1e-6)
+                .h0(1.0)
+                .fac_min(0.5)
+                .fac_max(3.0),
+        )
+        .unwrap()
+    };
+    let [h, f] = both(&Options::default());
+    let (a, b) = (run(&h), run(&f));
+    assert_eq!(a.stats(), b.stats());
+    // The very first step's rejections are not counted (Hairer); with h0 = 1 there are some.
+    assert!(a.stats().nstep > a.stats().naccept + a.stats().nreject);
+    let t = b.times();
+    for w in t.windows(3) {
+        let (h1, h2) = (w[1] - w[0], w[2] - w[1]);
+        assert!(
+            h2 <= 3.0 * h1 * (1.0 + 1e-12) || w[2] >= 1.5,
+            "grew {h1:e} → {h2:e}"
+        );
+    }
+}
+
+#[test]
+fn fixed_steps_events_and_dense_output_agree_to_rounding() {
+    // Fixed step: the same grid, answers to rounding.
+    let [h, f] = both(&Options::default().fixed_step(0.01));
+    let a = integrate(osc, 0.0, &[1.0, 0.0], 10.0, &h).unwrap();
+    let b = integrate(osc, 0.0, &[1.0, 0.0], 10.0, &f).unwrap();
+    assert_eq!(a.stats(), b.stats());
+    assert_eq!(
+        a.stats(),
+        Stats {
+            nfev: 2 + 6 * 1000,
+            nstep: 1000,
+            naccept: 1000,
+            nreject: 0
+        }
+    );
+    for (p, q) in a.last().1.iter().zip(b.last().1) {
+        // 1000 steps of round-off (~1e-16 each) on a neutrally stable oscillator: ≤ 1e-13.
+        assert!((p - q).abs() < 1e-13);
+    }
+    // Events and dense output: zeros of cos t at π/2 + kπ, located on each arithmetic's
+    // dense output, agree with each other to rounding and with the closed form to the
+    // interpolation error (~1e-10 at tol 1e-10, as in api.rs).
+    let mut out = Vec::new();
+    for o in both(&Options::default().rtol(1e-10).atol(1e-10)) {
+        let mut ev = [Event::new(|_t, y: &[f64; 2]| y[0]).direction(Direction::Either)];
+        let sol = integrate_with_events(osc, 0.0, &[1.0, 0.0], 10.0, &o, &mut ev).unwrap();
+        let times: Vec<f64> = sol.events().iter().map(|e| e.t).collect();
+        assert_eq!(times.len(), 3);
+        for (k, t) in times.iter().enumerate() {
+            let exact = std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI;
+            assert!((t - exact).abs() < 1e-8, "zero {k}: {t} vs {exact}");
+        }
+        out.push((times, sol.eval(3.3)));
+    }
+    for (p, q) in out[0].0.iter().zip(&out[1].0) {
+        assert!((p - q).abs() < 1e-12);
+    }
+    for (p, q) in out[0].1.iter().zip(&out[1].1) {
+        assert!((p - q).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn backward_integration_and_per_component_tolerances_work_in_fast() {
+    let tol = vec![1e-9, 1e-7];
+    for o in both(&Options::default().rtol(tol.clone()).atol(tol)) {
+        let fwd = integrate(osc, 0.0, &[1.0, 0.0], 5.0, &o).unwrap();
+        let back = integrate(osc, 5.0, fwd.last().1, 0.0, &o).unwrap();
+        let (t0, y0) = back.last();
+        // The last step lands on tf exactly.
+        assert_eq!(t0.to_bits(), 0.0f64.to_bits());
+        // Two legs of ~5 tolerance units each (accuracy.rs) in the looser tolerance: ≤ 1e-5.
+        assert!((y0[0] - 1.0).abs() < 1e-5 && y0[1].abs() < 1e-5, "{y0:?}");
+    }
+}
