@@ -1,10 +1,12 @@
 //! Arenstorf orbit at rtol = atol = 1e-8: this crate's DOPRI5 against `ode_solvers::Dopri5`
 //! (its `Sparse` output: the state at every accepted step, no dense output), side by side.
 //!
-//! Both start from Hairer's `HINIT` step. Before timing, the accepted and rejected step
-//! counts are asserted equal, so both do the same work. After criterion's measurements the
-//! bench prints the ratio of interleaved minimum and median times (ours / ode_solvers');
-//! the target is ≤ 0.8.
+//! Ours runs twice: with its default [`Arithmetic::Hairer`] (`dopri5.f`'s operations in
+//! its order, bit for bit) and with [`Arithmetic::Fast`] (the same formulas arranged for a
+//! shorter chain of dependent operations). All start from Hairer's
+//! `HINIT` step. Before timing, the accepted and rejected step counts are asserted equal, so
+//! all do the same work. After criterion's measurements the bench prints the ratios of
+//! interleaved minimum and median times (ours / ode_solvers'); the target is ≤ 0.8.
 //!
 //! Run: `cargo bench -p dopri --bench arenstorf`
 
@@ -13,7 +15,7 @@ use std::time::Instant;
 
 use criterion::Criterion;
 use dopri::problems::{Arenstorf, Problem};
-use dopri::{Options, integrate};
+use dopri::{Arithmetic, Options, integrate};
 use nalgebra::SVector;
 
 const TOL: f64 = 1e-8;
@@ -78,50 +80,67 @@ fn theirs(p: &Arenstorf) -> (usize, usize, f64) {
 
 fn main() {
     let p = Arenstorf::default();
-    let opts = Options::default().rtol(TOL).atol(TOL).dense(false);
-    let (a1, r1, y1) = ours(&p, &opts);
+    let hairer = Options::default().rtol(TOL).atol(TOL).dense(false);
+    let fast = hairer.clone().arithmetic(Arithmetic::Fast);
     let (a2, r2, y2) = theirs(&p);
-    assert_eq!(
-        (a1, r1),
-        (a2, r2),
-        "accepted/rejected steps differ: ours {a1}/{r1}, ode_solvers {a2}/{r2}"
-    );
-    println!(
-        "arenstorf rtol=atol={TOL:e}: {a1} accepted, {r1} rejected in both; y1(T) ours {y1:.12}, ode_solvers {y2:.12}"
-    );
+    for (name, opts) in [("hairer", &hairer), ("fast", &fast)] {
+        let (a1, r1, y1) = ours(&p, opts);
+        assert_eq!(
+            (a1, r1),
+            (a2, r2),
+            "accepted/rejected steps differ: ours ({name}) {a1}/{r1}, ode_solvers {a2}/{r2}"
+        );
+        println!(
+            "arenstorf rtol=atol={TOL:e}: {a1} accepted, {r1} rejected in both; y1(T) ours ({name}) {y1:.12}, ode_solvers {y2:.12}"
+        );
+    }
 
     let mut c = Criterion::default().configure_from_args();
     let mut g = c.benchmark_group("arenstorf_1e-8");
     g.bench_function("dopri", |b| {
-        b.iter(|| ours(black_box(&p), black_box(&opts)))
+        b.iter(|| ours(black_box(&p), black_box(&hairer)))
+    });
+    g.bench_function("dopri_fast_arithmetic", |b| {
+        b.iter(|| ours(black_box(&p), black_box(&fast)))
     });
     g.bench_function("ode_solvers", |b| b.iter(|| theirs(black_box(&p))));
     g.finish();
 
-    // Side-by-side ratio from interleaved runs: on a shared machine the minimum over many
+    // Side-by-side ratios from interleaved runs: on a shared machine the minimum over many
     // runs estimates the undisturbed time best; the median is printed too.
     let reps = 4000;
-    let (mut t_ours, mut t_theirs) = (Vec::with_capacity(reps), Vec::with_capacity(reps));
+    let mut times = [(); 3].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
         let t = Instant::now();
-        black_box(ours(&p, &opts));
-        t_ours.push(t.elapsed().as_secs_f64());
+        black_box(ours(&p, &hairer));
+        times[0].push(t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        black_box(ours(&p, &fast));
+        times[1].push(t.elapsed().as_secs_f64());
         let t = Instant::now();
         black_box(theirs(&p));
-        t_theirs.push(t.elapsed().as_secs_f64());
+        times[2].push(t.elapsed().as_secs_f64());
     }
-    t_ours.sort_by(f64::total_cmp);
-    t_theirs.sort_by(f64::total_cmp);
-    let (min_o, min_t) = (t_ours[0], t_theirs[0]);
-    let (med_o, med_t) = (t_ours[reps / 2], t_theirs[reps / 2]);
+    for t in times.iter_mut() {
+        t.sort_by(f64::total_cmp);
+    }
+    let min = times.each_ref().map(|t| t[0] * 1e6);
+    let med = times.each_ref().map(|t| t[reps / 2] * 1e6);
     println!(
-        "interleaved x{reps}: min dopri {:.1} µs, ode_solvers {:.1} µs, ratio {:.3}; median dopri {:.1} µs, ode_solvers {:.1} µs, ratio {:.3} (target ≤ 0.8)",
-        min_o * 1e6,
-        min_t * 1e6,
-        min_o / min_t,
-        med_o * 1e6,
-        med_t * 1e6,
-        med_o / med_t
+        "interleaved x{reps}, minimum: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8)",
+        min[0],
+        min[1],
+        min[2],
+        min[0] / min[2],
+        min[1] / min[2]
+    );
+    println!(
+        "interleaved x{reps}, median:  dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3}",
+        med[0],
+        med[1],
+        med[2],
+        med[0] / med[2],
+        med[1] / med[2]
     );
     c.final_summary();
 }

@@ -1,7 +1,8 @@
 //! The closed-loop biped (computed torque (17) on the full model, one step of the default case)
 //! integrated by this workspace's `dopri` and by the `ode_solvers` crate's `Dopri5` (a port of
 //! Hairer's code; `Sparse` output), same right-hand side, same tolerances (rtol = atol = 1e-8),
-//! same accepted/rejected step counts asserted before timing. Prints the time ratio.
+//! same accepted/rejected step counts asserted before timing. Ours runs with its default
+//! `Arithmetic::Hairer` and with `Arithmetic::Fast`. Prints the time ratios.
 //!
 //! Run: `cargo bench -p gait --bench integrators`
 
@@ -60,9 +61,10 @@ fn main() {
     let (q0, dq0, _) = ct.desired(case.gait.t0);
     let y0: [f64; 10] = std::array::from_fn(|i| if i < 5 { q0[i] } else { dq0[i - 5] });
     let (t0, tf) = (case.gait.t0, case.gait.tf);
-    let opts = dopri::Options::default().rtol(TOL).atol(TOL).dense(false);
+    let hairer = dopri::Options::default().rtol(TOL).atol(TOL).dense(false);
+    let fast = hairer.clone().arithmetic(dopri::Arithmetic::Fast);
 
-    let ours = || {
+    let ours = |opts: &dopri::Options| {
         let sol = dopri::integrate(
             |t, y: &S10, dy: &mut S10| {
                 let yy: [f64; 10] = std::array::from_fn(|i| y[i]);
@@ -73,7 +75,7 @@ fn main() {
             t0,
             &S10::from(y0),
             tf,
-            &opts,
+            opts,
         )
         .expect("dopri integrates");
         let s = sol.stats();
@@ -106,43 +108,93 @@ fn main() {
         (s.accepted_steps as usize, s.rejected_steps as usize, y)
     };
 
-    let (a1, r1, y1) = ours();
     let (a2, r2, y2) = theirs();
-    assert_eq!(
-        (a1, r1),
-        (a2, r2),
-        "steps differ: dopri {a1}/{r1}, ode_solvers {a2}/{r2}"
-    );
-    println!(
-        "closed-loop biped rtol=atol={TOL:e}: {a1} accepted, {r1} rejected in both; θ1(tf) dopri {y1:.12}, ode_solvers {y2:.12}"
-    );
+    for (name, opts) in [("hairer", &hairer), ("fast", &fast)] {
+        let (a1, r1, y1) = ours(opts);
+        assert_eq!(
+            (a1, r1),
+            (a2, r2),
+            "steps differ: dopri ({name}) {a1}/{r1}, ode_solvers {a2}/{r2}"
+        );
+        println!(
+            "closed-loop biped rtol=atol={TOL:e}: {a1} accepted, {r1} rejected in both; θ1(tf) dopri ({name}) {y1:.12}, ode_solvers {y2:.12}"
+        );
+    }
 
     let mut c = Criterion::default().configure_from_args();
     let mut g = c.benchmark_group("closed_loop_biped_1e-8");
-    g.bench_function("dopri", |b| b.iter(|| black_box(ours())));
+    g.bench_function("dopri", |b| b.iter(|| black_box(ours(&hairer))));
+    g.bench_function("dopri_fast_arithmetic", |b| {
+        b.iter(|| black_box(ours(&fast)))
+    });
     g.bench_function("ode_solvers", |b| b.iter(|| black_box(theirs())));
     g.finish();
 
-    // Interleaved runs for the ratio: on a shared machine the minimum estimates the
+    // The floor no integrator can go below: the right-hand-side evaluations alone (as many
+    // as ours makes, 1 + 6·nstep with HINIT's one more, at times spread over the step).
+    let calls = dopri::integrate(
+        |t, y: &S10, dy: &mut S10| {
+            let yy: [f64; 10] = std::array::from_fn(|i| y[i]);
+            let mut d = [0.0; 10];
+            closed_loop_rhs(&robot, &ct, t, &yy, &mut d);
+            *dy = S10::from(d);
+        },
+        t0,
+        &S10::from(y0),
+        tf,
+        &hairer,
+    )
+    .expect("dopri integrates")
+    .f_calls();
+    let rhs_only = || {
+        let mut d = [0.0; 10];
+        for j in 0..calls {
+            let t = t0 + (tf - t0) * j as f64 / calls as f64;
+            closed_loop_rhs(&robot, &ct, t, black_box(&y0), &mut d);
+            black_box(&d);
+        }
+    };
+
+    // Interleaved runs for the ratios: on a shared machine the minimum estimates the
     // undisturbed time best; the median is printed too.
     let reps = 1000;
-    let (mut to, mut tt) = (Vec::with_capacity(reps), Vec::with_capacity(reps));
+    let mut times = [(); 4].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
         let s = Instant::now();
-        black_box(ours());
-        to.push(s.elapsed().as_secs_f64());
+        rhs_only();
+        times[3].push(s.elapsed().as_secs_f64());
+        let s = Instant::now();
+        black_box(ours(&hairer));
+        times[0].push(s.elapsed().as_secs_f64());
+        let s = Instant::now();
+        black_box(ours(&fast));
+        times[1].push(s.elapsed().as_secs_f64());
         let s = Instant::now();
         black_box(theirs());
-        tt.push(s.elapsed().as_secs_f64());
+        times[2].push(s.elapsed().as_secs_f64());
     }
-    to.sort_by(f64::total_cmp);
-    tt.sort_by(f64::total_cmp);
+    for t in times.iter_mut() {
+        t.sort_by(f64::total_cmp);
+    }
+    let min = times.each_ref().map(|t| t[0] * 1e6);
+    let med = times.each_ref().map(|t| t[reps / 2] * 1e6);
     println!(
-        "interleaved x{reps}: min dopri {:.1} µs, ode_solvers {:.1} µs, ratio {:.3}; median ratio {:.3} (target ≤ 0.8)",
-        to[0] * 1e6,
-        tt[0] * 1e6,
-        to[0] / tt[0],
-        to[reps / 2] / tt[reps / 2]
+        "interleaved x{reps}, minimum: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8)",
+        min[0],
+        min[1],
+        min[2],
+        min[0] / min[2],
+        min[1] / min[2]
+    );
+    println!(
+        "interleaved x{reps}, median:  ratios {:.3} and {:.3}",
+        med[0] / med[2],
+        med[1] / med[2]
+    );
+    println!(
+        "the {calls} right-hand-side evaluations alone: minimum {:.1} µs, {:.1} % of ode_solvers' time (the floor of any ratio)",
+        min[3],
+        100.0 * min[3] / min[2]
     );
     c.final_summary();
 }
