@@ -262,10 +262,40 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
         -2.001245515834718,
     ];
     for (a, b) in y.iter().zip(published) {
+        // The default arithmetic is dopri5.f's, bit for bit: every printed digit agrees
+        // (up to the print's rounding in the 16th digit).
+        assert!((a - b).abs() <= 1e-15 * b.abs(), "{a} vs {b}");
+    }
+    // --arithmetic fast: the same steps, the state to rounding amplified by the orbit
+    // (measured ≤ 4e-11; the bound 1e-9).
+    let fast = json(&fivelink(
+        &[
+            "ode",
+            "arenstorf",
+            "--rtol",
+            "1e-7",
+            "--atol",
+            "1e-7",
+            "--h0",
+            "1e-4",
+            "--arithmetic",
+            "fast",
+            "--json",
+        ],
+        &dir,
+    ));
+    for key in ["nfev", "nstep", "naccept", "nreject"] {
+        assert_eq!(fast[key], v[key], "{key}");
+    }
+    for (a, b) in numbers(&fast["y"]).iter().zip(published) {
         assert!((a - b).abs() < 1e-9, "{a} vs {b}");
     }
     assert_input_error(&fivelink(&["ode", "lorenz"], &dir), "lorenz");
     assert_input_error(&fivelink(&["ode", "vdp", "--rtol", "-1"], &dir), "tol");
+    assert_input_error(
+        &fivelink(&["ode", "vdp", "--arithmetic", "quick"], &dir),
+        "arithmetic",
+    );
 }
 
 #[test]

@@ -28,9 +28,31 @@ pub struct OdeArgs {
     /// Eccentricity of kepler.
     #[arg(long)]
     pub ecc: Option<f64>,
+    /// Arithmetic of the steps: `hairer` (dopri5.f bit for bit) or `fast` (~20 % faster on
+    /// small systems; may take other steps where rounding decides them).
+    #[arg(long, value_enum, default_value_t = ArithmeticArg::Hairer)]
+    pub arithmetic: ArithmeticArg,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `--arithmetic` of `fivelink ode` (see [`dopri::Arithmetic`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ArithmeticArg {
+    /// `dopri5.f`'s operations in its order ([`dopri::Arithmetic::Hairer`]).
+    Hairer,
+    /// Arranged for speed ([`dopri::Arithmetic::Fast`]).
+    Fast,
+}
+
+impl From<ArithmeticArg> for dopri::Arithmetic {
+    fn from(a: ArithmeticArg) -> Self {
+        match a {
+            ArithmeticArg::Hairer => dopri::Arithmetic::Hairer,
+            ArithmeticArg::Fast => dopri::Arithmetic::Fast,
+        }
+    }
 }
 
 /// The JSON of `fivelink ode` (DESIGN.md keys).
@@ -60,7 +82,10 @@ pub struct OdeOutput {
 
 /// Run `fivelink ode`.
 pub fn run(args: &OdeArgs) -> Result<(), CliError> {
-    let mut opts = dopri::Options::default().rtol(args.rtol).atol(args.atol);
+    let mut opts = dopri::Options::default()
+        .rtol(args.rtol)
+        .atol(args.atol)
+        .arithmetic(args.arithmetic.into());
     if let Some(h0) = args.h0 {
         opts = opts.h0(h0);
     }
