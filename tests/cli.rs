@@ -236,8 +236,8 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
     // Hairer's dopri5 driver on the Arenstorf orbit, rtol = atol = 1e-7, h0 = 1e-4 (from the
     // output printed with dopri5.f's driver): NFCN 1430, NSTEP 238, NACCPT 217, NREJCT 21.
     let dir = scratch("ode");
-    let v = json(&fivelink(
-        &[
+    let run = |extra: &[&str]| {
+        let mut args = vec![
             "ode",
             "arenstorf",
             "--rtol",
@@ -247,9 +247,11 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
             "--h0",
             "1e-4",
             "--json",
-        ],
-        &dir,
-    ));
+        ];
+        args.extend_from_slice(extra);
+        json(&fivelink(&args, &dir))
+    };
+    let v = run(&[]);
     assert_eq!(v["nfev"], 1430);
     assert_eq!(v["nstep"], 238);
     assert_eq!(v["naccept"], 217);
@@ -268,22 +270,7 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
     }
     // --arithmetic fast: the same steps, the state to rounding amplified by the orbit
     // (measured ≤ 4e-11; the bound 1e-9).
-    let fast = json(&fivelink(
-        &[
-            "ode",
-            "arenstorf",
-            "--rtol",
-            "1e-7",
-            "--atol",
-            "1e-7",
-            "--h0",
-            "1e-4",
-            "--arithmetic",
-            "fast",
-            "--json",
-        ],
-        &dir,
-    ));
+    let fast = run(&["--arithmetic", "fast"]);
     for key in ["nfev", "nstep", "naccept", "nreject"] {
         assert_eq!(fast[key], v[key], "{key}");
     }

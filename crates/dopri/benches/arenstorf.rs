@@ -109,38 +109,38 @@ fn main() {
     // Side-by-side ratios from interleaved runs: on a shared machine the minimum over many
     // runs estimates the undisturbed time best; the median is printed too.
     let reps = 4000;
+    let runs: [&dyn Fn(); 3] = [
+        &|| {
+            black_box(ours(&p, &hairer));
+        },
+        &|| {
+            black_box(ours(&p, &fast));
+        },
+        &|| {
+            black_box(theirs(&p));
+        },
+    ];
     let mut times = [(); 3].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
-        let t = Instant::now();
-        black_box(ours(&p, &hairer));
-        times[0].push(t.elapsed().as_secs_f64());
-        let t = Instant::now();
-        black_box(ours(&p, &fast));
-        times[1].push(t.elapsed().as_secs_f64());
-        let t = Instant::now();
-        black_box(theirs(&p));
-        times[2].push(t.elapsed().as_secs_f64());
+        for (run, t) in runs.iter().zip(times.iter_mut()) {
+            let s = Instant::now();
+            run();
+            t.push(s.elapsed().as_secs_f64());
+        }
     }
     for t in times.iter_mut() {
         t.sort_by(f64::total_cmp);
     }
-    let min = times.each_ref().map(|t| t[0] * 1e6);
-    let med = times.each_ref().map(|t| t[reps / 2] * 1e6);
-    println!(
-        "interleaved x{reps}, minimum: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8)",
-        min[0],
-        min[1],
-        min[2],
-        min[0] / min[2],
-        min[1] / min[2]
-    );
-    println!(
-        "interleaved x{reps}, median:  dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3}",
-        med[0],
-        med[1],
-        med[2],
-        med[0] / med[2],
-        med[1] / med[2]
-    );
+    for (what, at) in [("minimum", 0), ("median", reps / 2)] {
+        let t = times.each_ref().map(|t| t[at] * 1e6);
+        println!(
+            "interleaved x{reps}, {what}: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8)",
+            t[0],
+            t[1],
+            t[2],
+            t[0] / t[2],
+            t[1] / t[2]
+        );
+    }
     c.final_summary();
 }

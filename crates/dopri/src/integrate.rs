@@ -4,6 +4,8 @@
     reason = "exact comparisons are intended: they mirror Hairer's code (step ends, tf == t0, a == c in Brent)"
 )]
 
+use std::borrow::Cow;
+
 use crate::events::{brent, crossing};
 use crate::solution::{DenseStore, interp};
 use crate::tableau::*;
@@ -12,11 +14,11 @@ use crate::{
     Tolerance,
 };
 
-/// Tolerances resolved for a problem of `n` components.
+/// Tolerances resolved for a problem of `n` components: one pair for all, or a pair per
+/// component (borrowed when both were given per component, expanded otherwise).
 enum Tol<'a> {
     Scalar(f64, f64),
-    Vector(&'a [f64], &'a [f64]),
-    Mixed(Vec<f64>, Vec<f64>),
+    PerComponent(Cow<'a, [f64]>, Cow<'a, [f64]>),
 }
 
 impl Tol<'_> {
@@ -24,23 +26,37 @@ impl Tol<'_> {
     fn sk(&self, i: usize, y: f64) -> f64 {
         match self {
             Tol::Scalar(a, r) => a + r * y,
-            Tol::Vector(a, r) => a[i] + r[i] * y,
-            Tol::Mixed(a, r) => a[i] + r[i] * y,
+            Tol::PerComponent(a, r) => a[i] + r[i] * y,
         }
     }
 }
 
+/// Evaluates `$body` with `$sk(i, y) = atol_i + rtol_i·y` bound to a closure specialised to
+/// the tolerance's variant, so that per-component loops carry no `match`.
+macro_rules! with_sk {
+    ($tol:expr, $n:expr, |$sk:ident| $body:expr) => {
+        match $tol {
+            Tol::Scalar(a, r) => {
+                let $sk = |_i: usize, y: f64| a + r * y;
+                $body
+            }
+            Tol::PerComponent(a, r) => {
+                let (a, r) = (&a[..$n], &r[..$n]);
+                let $sk = |i: usize, y: f64| a[i] + r[i] * y;
+                $body
+            }
+        }
+    };
+}
+
 fn resolve<'a>(atol: &'a Tolerance, rtol: &'a Tolerance, n: usize) -> Tol<'a> {
+    let per_component = |t: &'a Tolerance| match t {
+        Tolerance::Scalar(v) => Cow::Owned(vec![*v; n]),
+        Tolerance::Vector(v) => Cow::Borrowed(v.as_slice()),
+    };
     match (atol, rtol) {
         (Tolerance::Scalar(a), Tolerance::Scalar(r)) => Tol::Scalar(*a, *r),
-        (Tolerance::Vector(a), Tolerance::Vector(r)) => Tol::Vector(a, r),
-        _ => {
-            let expand = |t: &Tolerance| match t {
-                Tolerance::Scalar(v) => vec![*v; n],
-                Tolerance::Vector(v) => v.clone(),
-            };
-            Tol::Mixed(expand(atol), expand(rtol))
-        }
+        _ => Tol::PerComponent(per_component(atol), per_component(rtol)),
     }
 }
 
@@ -741,39 +757,24 @@ fn error_norm<S: State>(
     let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
     let k = k.map(|v| &v.as_slice()[..n]);
     let mut err = 0.0;
-    macro_rules! accumulate {
-        ($sk:expr) => {
-            for i in 0..n {
-                let ei = (e[0] * k[0][i]
-                    + e[1] * k[1][i]
-                    + e[2] * k[2][i]
-                    + e[3] * k[3][i]
-                    + e[4] * k[4][i]
-                    + e[5] * k[5][i])
-                    * h;
-                let sk = $sk(i, ys[i].abs().max(y1s[i].abs()));
-                err += (ei / sk) * (ei / sk);
-            }
-        };
-    }
-    match tol {
-        Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
-        Tol::Vector(a, r) => {
-            let (a, r) = (&a[..n], &r[..n]);
-            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
-        }
-        Tol::Mixed(a, r) => {
-            let (a, r) = (&a[..n], &r[..n]);
-            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
-        }
-    }
+    with_sk!(tol, n, |sk| for i in 0..n {
+        let ei = (e[0] * k[0][i]
+            + e[1] * k[1][i]
+            + e[2] * k[2][i]
+            + e[3] * k[3][i]
+            + e[4] * k[4][i]
+            + e[5] * k[5][i])
+            * h;
+        let sk = sk(i, ys[i].abs().max(y1s[i].abs()));
+        err += (ei / sk) * (ei / sk);
+    });
     (err / n as f64).sqrt()
 }
 
 /// [`Arithmetic::Fast`]'s `Σ (e_i/sk_i)²` (no `1/n`, no square root), arranged so that the
-/// sum waits on the last stage `k7` for one multiply-add, a square and the additions of a
-/// four-way tree: with `e` premultiplied by `h`, `e_i/sk_i = P_i + (e_7/sk_i)·k7_i` where
-/// `P_i = (Σ_{j<7} e_j k_j,i)/sk_i` and `1/sk_i` are ready before `k7` is.
+/// sum waits on the last stage `k7` for one multiply-add, a multiplication by `1/sk_i`
+/// (computed before `k7` is ready) and four partial sums: `e` premultiplied by `h`, the
+/// `k7` term added last.
 #[inline(always)]
 fn error_sum<const FMA: bool, S: State>(
     tol: &Tol,
@@ -786,36 +787,17 @@ fn error_sum<const FMA: bool, S: State>(
     let (ys, y1s) = (&y.as_slice()[..n], &y1.as_slice()[..n]);
     let k = k.map(|v| &v.as_slice()[..n]);
     let mut acc = [0.0f64; 4];
-    macro_rules! accumulate {
-        ($sk:expr) => {
-            for i in 0..n {
-                let rsk = 1.0 / $sk(i, ys[i].abs().max(y1s[i].abs()));
-                let p = e[0] * k[0][i]
-                    + e[1] * k[1][i]
-                    + e[2] * k[2][i]
-                    + e[3] * k[3][i]
-                    + e[4] * k[4][i];
-                if FMA {
-                    let q = e[5].mul_add(k[5][i], p) * rsk;
-                    acc[i % 4] = q.mul_add(q, acc[i % 4]);
-                } else {
-                    let q = (p + e[5] * k[5][i]) * rsk;
-                    acc[i % 4] += q * q;
-                }
-            }
-        };
-    }
-    match tol {
-        Tol::Scalar(a, r) => accumulate!(|_i: usize, y: f64| a + r * y),
-        Tol::Vector(a, r) => {
-            let (a, r) = (&a[..n], &r[..n]);
-            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
+    with_sk!(tol, n, |sk| for i in 0..n {
+        let rsk = 1.0 / sk(i, ys[i].abs().max(y1s[i].abs()));
+        let p = e[0] * k[0][i] + e[1] * k[1][i] + e[2] * k[2][i] + e[3] * k[3][i] + e[4] * k[4][i];
+        if FMA {
+            let q = e[5].mul_add(k[5][i], p) * rsk;
+            acc[i % 4] = q.mul_add(q, acc[i % 4]);
+        } else {
+            let q = (p + e[5] * k[5][i]) * rsk;
+            acc[i % 4] += q * q;
         }
-        Tol::Mixed(a, r) => {
-            let (a, r) = (&a[..n], &r[..n]);
-            accumulate!(|i: usize, y: f64| a[i] + r[i] * y)
-        }
-    }
+    });
     (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
 

@@ -64,8 +64,8 @@ fn main() {
     let hairer = dopri::Options::default().rtol(TOL).atol(TOL).dense(false);
     let fast = hairer.clone().arithmetic(dopri::Arithmetic::Fast);
 
-    let ours = |opts: &dopri::Options| {
-        let sol = dopri::integrate(
+    let solve = |opts: &dopri::Options| {
+        dopri::integrate(
             |t, y: &S10, dy: &mut S10| {
                 let yy: [f64; 10] = std::array::from_fn(|i| y[i]);
                 let mut d = [0.0; 10];
@@ -77,7 +77,10 @@ fn main() {
             tf,
             opts,
         )
-        .expect("dopri integrates");
+        .expect("dopri integrates")
+    };
+    let ours = |opts: &dopri::Options| {
+        let sol = solve(opts);
         let s = sol.stats();
         (s.naccept, s.nreject, sol.last().1[0])
     };
@@ -132,20 +135,7 @@ fn main() {
 
     // The floor no integrator can go below: the right-hand-side evaluations alone (as many
     // as ours makes, 1 + 6·nstep with HINIT's one more, at times spread over the step).
-    let calls = dopri::integrate(
-        |t, y: &S10, dy: &mut S10| {
-            let yy: [f64; 10] = std::array::from_fn(|i| y[i]);
-            let mut d = [0.0; 10];
-            closed_loop_rhs(&robot, &ct, t, &yy, &mut d);
-            *dy = S10::from(d);
-        },
-        t0,
-        &S10::from(y0),
-        tf,
-        &hairer,
-    )
-    .expect("dopri integrates")
-    .f_calls();
+    let calls = solve(&hairer).f_calls();
     let rhs_only = || {
         let mut d = [0.0; 10];
         for j in 0..calls {
@@ -158,43 +148,41 @@ fn main() {
     // Interleaved runs for the ratios: on a shared machine the minimum estimates the
     // undisturbed time best; the median is printed too.
     let reps = 1000;
+    let runs: [&dyn Fn(); 4] = [
+        &|| {
+            black_box(ours(&hairer));
+        },
+        &|| {
+            black_box(ours(&fast));
+        },
+        &|| {
+            black_box(theirs());
+        },
+        &rhs_only,
+    ];
     let mut times = [(); 4].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
-        let s = Instant::now();
-        rhs_only();
-        times[3].push(s.elapsed().as_secs_f64());
-        let s = Instant::now();
-        black_box(ours(&hairer));
-        times[0].push(s.elapsed().as_secs_f64());
-        let s = Instant::now();
-        black_box(ours(&fast));
-        times[1].push(s.elapsed().as_secs_f64());
-        let s = Instant::now();
-        black_box(theirs());
-        times[2].push(s.elapsed().as_secs_f64());
+        for (run, t) in runs.iter().zip(times.iter_mut()) {
+            let s = Instant::now();
+            run();
+            t.push(s.elapsed().as_secs_f64());
+        }
     }
     for t in times.iter_mut() {
         t.sort_by(f64::total_cmp);
     }
-    let min = times.each_ref().map(|t| t[0] * 1e6);
-    let med = times.each_ref().map(|t| t[reps / 2] * 1e6);
-    println!(
-        "interleaved x{reps}, minimum: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8)",
-        min[0],
-        min[1],
-        min[2],
-        min[0] / min[2],
-        min[1] / min[2]
-    );
-    println!(
-        "interleaved x{reps}, median:  ratios {:.3} and {:.3}",
-        med[0] / med[2],
-        med[1] / med[2]
-    );
-    println!(
-        "the {calls} right-hand-side evaluations alone: minimum {:.1} µs, {:.1} % of ode_solvers' time (the floor of any ratio)",
-        min[3],
-        100.0 * min[3] / min[2]
-    );
+    for (what, at) in [("minimum", 0), ("median", reps / 2)] {
+        let t = times.each_ref().map(|t| t[at] * 1e6);
+        println!(
+            "interleaved x{reps}, {what}: dopri {:.1} µs, dopri (Fast arithmetic) {:.1} µs, ode_solvers {:.1} µs; ratios {:.3} and {:.3} (target ≤ 0.8); the {calls} right-hand sides alone {:.1} µs, {:.1} % of ode_solvers' time (the floor of any ratio)",
+            t[0],
+            t[1],
+            t[2],
+            t[0] / t[2],
+            t[1] / t[2],
+            t[3],
+            100.0 * t[3] / t[2]
+        );
+    }
     c.final_summary();
 }
