@@ -269,7 +269,7 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
         assert!((a - b).abs() <= 1e-15 * b.abs(), "{a} vs {b}");
     }
     // --arithmetic fast: the same steps, the state to rounding amplified by the orbit
-    // (measured ≤ 4e-11; the bound 1e-9).
+    // (measured ≤ 2e-10 with FMA; the bound 1e-9).
     let fast = run(&["--arithmetic", "fast"]);
     for key in ["nfev", "nstep", "naccept", "nreject"] {
         assert_eq!(fast[key], v[key], "{key}");

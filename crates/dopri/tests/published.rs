@@ -65,7 +65,7 @@ fn arenstorf_rtol_1e_7_h0_1e_4_matches_dopri5_f() {
         ];
         for i in 0..4 {
             // Fast: 1e-9, the bound (the orbit passes the moon and amplifies
-            // rounding differences ~1e4-fold; measured 1e-13 … 4e-11).
+            // rounding differences ~1e4-fold; measured 4e-13 … 2e-10 with FMA).
             assert!(
                 agrees(arith, y[i], published[i], 1e-9),
                 "y[{i}] = {:e}, published {:e}",
