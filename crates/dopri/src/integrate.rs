@@ -198,8 +198,9 @@ unsafe fn dopcor_fast_fma<S: State, F: FnMut(f64, &S, &mut S)>(
 }
 
 /// Hairer's `DOPCOR`. `HAIRER` selects [`Arithmetic::Hairer`] (`dopri5.f`'s operations in
-/// its order) or [`Arithmetic::Fast`]; the two are compiled separately, so the choice costs
-/// nothing inside the step loop.
+/// its order) or [`Arithmetic::Fast`], `FMA` whether `Fast` fuses its multiply-adds (only in
+/// a function compiled with the `fma` feature: elsewhere `mul_add` is a slow library call).
+/// Each combination is compiled separately, so the choice costs nothing inside the step loop.
 #[inline(always)]
 fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut S)>(
     mut f: F,
@@ -316,7 +317,8 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
 
     let mut facold: f64 = 1.0e-4;
     // The log-domain step control of `Arithmetic::Fast`: ln FACOLD, and the part of the
-    // exponent that does not depend on the current step, ln(SAFE·√n) + β ln FACOLD.
+    // exponent that does not depend on the current step, ln(SAFE·n^{EXPO1/2}) + β ln FACOLD
+    // (the n from ln err = (ln Σ − ln n)/2).
     const LN_FACOLD_MIN: f64 = -9.210_340_371_976_184; // ln 1e-4
     let inv_n = 1.0 / n as f64;
     let half_ln_inv_n = 0.5 * inv_n.ln();
