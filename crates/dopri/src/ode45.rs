@@ -5,7 +5,9 @@
 //! `MaxStep = 0.1·|tf − t0|`, `InitialStep` (default: Hairer's `HINIT`), `Refine = 4` when
 //! `tspan` is `[t0, tf]`, output exactly at `tspan` when it has more entries.
 
-use crate::{Error, Event, Options, Output, Solution, State, Tolerance, integrate_with_events};
+use crate::{
+    Arithmetic, Error, Event, Options, Output, Solution, State, Tolerance, integrate_with_events,
+};
 
 /// ode45's options (MATLAB names and defaults).
 #[derive(Clone, Debug, PartialEq)]
@@ -16,6 +18,7 @@ pub struct Ode45Options {
     initial_step: Option<f64>,
     refine: usize,
     dense: bool,
+    arithmetic: Arithmetic,
 }
 
 impl Default for Ode45Options {
@@ -27,6 +30,7 @@ impl Default for Ode45Options {
             initial_step: None,
             refine: 4,
             dense: true,
+            arithmetic: Arithmetic::Hairer,
         }
     }
 }
@@ -63,6 +67,12 @@ impl Ode45Options {
         self
     }
 
+    /// The step arithmetic (no ode45 counterpart; default [`Arithmetic::Hairer`]).
+    pub fn arithmetic(mut self, a: Arithmetic) -> Self {
+        self.arithmetic = a;
+        self
+    }
+
     /// The equivalent core [`Options`] for this `tspan`.
     pub fn to_options(&self, tspan: &[f64]) -> Result<Options, Error> {
         if tspan.len() < 2 {
@@ -82,7 +92,8 @@ impl Ode45Options {
             .atol(self.abs_tol.clone())
             .max_step(self.max_step.unwrap_or(0.1 * (tf - t0).abs()))
             .dense(self.dense)
-            .output(output);
+            .output(output)
+            .arithmetic(self.arithmetic);
         if let Some(h) = self.initial_step {
             o = o.h0(h);
         }

@@ -5,7 +5,8 @@
 
 use dopri::problems::{self, ProblemOptions};
 use dopri::{
-    Arithmetic, Direction, Error, Event, Options, Stats, integrate, integrate_with_events,
+    Arithmetic, Direction, Error, Event, Ode45Options, Options, Stats, integrate,
+    integrate_with_events, ode45,
 };
 
 fn osc(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
@@ -262,4 +263,24 @@ fn backward_integration_and_per_component_tolerances_work_in_fast() {
         // Two legs of ~5 tolerance units each (accuracy.rs) in the looser tolerance: ≤ 1e-5.
         assert!((y0[0] - 1.0).abs() < 1e-5 && y0[1].abs() < 1e-5, "{y0:?}");
     }
+}
+
+#[test]
+fn ode45_passes_the_arithmetic_on() {
+    // y' = cos t over [0, 10] with ode45's defaults: the same steps in both, answers within
+    // the tolerance of each other (rtol 1e-3, atol 1e-6), and not the same bits.
+    let f = |t: f64, _y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = t.cos();
+    let run = |a| {
+        ode45(
+            f,
+            &[0.0, 10.0],
+            &[0.0],
+            &Ode45Options::default().arithmetic(a),
+        )
+        .unwrap()
+    };
+    let (h, fa) = (run(Arithmetic::Hairer), run(Arithmetic::Fast));
+    assert_eq!(h.stats(), fa.stats());
+    assert!((h.last().1[0] - fa.last().1[0]).abs() < 1e-6);
+    assert_ne!(h.last().1[0].to_bits(), fa.last().1[0].to_bits());
 }
