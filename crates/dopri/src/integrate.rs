@@ -10,8 +10,8 @@ use crate::events::{brent, crossing};
 use crate::solution::{DenseStore, interp};
 use crate::tableau::*;
 use crate::{
-    Arithmetic, Error, Event, EventHit, Options, Output, Solution, State, Stats, Stiffness,
-    Tolerance,
+    Arithmetic, Error, Event, EventHit, Options, Output, Solution, State, Stats, StepRecord,
+    Stiffness, Tolerance,
 };
 
 /// Tolerances resolved for a problem of `n` components: one pair for all, or a pair per
@@ -335,6 +335,23 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
     let mut stiff_at = None;
     let mut nonfinite = false;
     let t_end;
+    let record = opts.record_steps;
+    let mut steps: Vec<StepRecord> = Vec::new();
+    // Pushes this step's record (only with `record_steps`).
+    macro_rules! record_step {
+        ($t:expr, $h:expr, $err:expr, $accepted:expr, $h_next:expr, $h_lambda:expr) => {
+            if record {
+                steps.push(StepRecord {
+                    t: $t,
+                    h: $h,
+                    err: $err,
+                    accepted: $accepted,
+                    h_new: $h_next,
+                    h_lambda: $h_lambda,
+                });
+            }
+        };
+    }
 
     loop {
         if stats.nstep > nmax {
@@ -352,6 +369,9 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
             last = true;
         }
         stats.nstep += 1;
+        let (step_t, step_h) = (x, h);
+        let mut step_err = f64::NAN;
+        let mut step_hlamb = None;
 
         // The six stages. `y1` holds each stage's argument in turn (the 5th-order solution
         // last); `ysti` keeps stage 6's for the stiffness test.
@@ -382,6 +402,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
         let (accepted, mut hnew);
         if HAIRER {
             let err = error_norm(&tol, &y, &y1, &hc.e, [&k1, &k3, &k4, &k5, &k6, &k7], h, n);
+            step_err = err;
             nonfinite = !err.is_finite();
             accepted = if fixed.is_some() {
                 !nonfinite
@@ -403,6 +424,9 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
             // correctly rounded square root (IEEE 754) that is exactly √(Σ/n) ≤ 1.
             let sum = error_sum::<FMA, S>(&tol, &y, &y1, &hc.e, [&k1, &k3, &k4, &k5, &k6, &k7], n);
             nonfinite = !sum.is_finite();
+            if record {
+                step_err = (sum * inv_n).sqrt();
+            }
             accepted = if fixed.is_some() {
                 !nonfinite
             } else {
@@ -424,6 +448,10 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
             };
         }
 
+        // Hairer's HNEW as the controller proposes it, before |h| ≤ max_step and the no-growth
+        // rule after a rejection (what a dopri5.f driver printing HNEW here shows).
+        let h_proposed = if fixed.is_some() { h } else { hnew };
+
         if accepted {
             stats.naccept += 1;
             stiff_countdown = stiff_countdown.saturating_sub(1);
@@ -437,6 +465,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
                 if stden > 0.0 {
                     hlamb = h * (stnum / stden).sqrt();
                 }
+                step_hlamb = Some(hlamb);
                 if hlamb > 3.25 {
                     nonsti = 0;
                     iasti += 1;
@@ -474,11 +503,13 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
             } else if let Some((te, ye)) = rec.record_step(events, &con, xold, x, h, &y) {
                 y = ye;
                 t_end = te;
+                record_step!(step_t, step_h, step_err, true, h_proposed, step_hlamb);
                 h = hnew;
                 break;
             }
 
             if last {
+                record_step!(step_t, step_h, step_err, true, h_proposed, step_hlamb);
                 h = hnew;
                 t_end = x;
                 break;
@@ -501,6 +532,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
             }
             last = false;
         }
+        record_step!(step_t, step_h, step_err, accepted, h_proposed, step_hlamb);
         h = hnew;
     }
 
@@ -518,6 +550,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
         terminal: rec.terminal,
         stiff_at,
         h_next: h,
+        steps,
     })
 }
 

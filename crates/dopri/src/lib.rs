@@ -47,5 +47,5 @@ pub use events::{Direction, Event, EventHit};
 pub use integrate::{integrate, integrate_with_events};
 pub use ode45::{Ode45Options, ode45, ode45_with_events};
 pub use options::{Arithmetic, Options, Output, Stiffness, Tolerance};
-pub use solution::{Solution, Stats};
+pub use solution::{Solution, Stats, StepRecord};
 pub use state::State;

@@ -158,6 +158,7 @@ pub struct Options {
     pub(crate) output: Output,
     pub(crate) fixed_step: Option<f64>,
     pub(crate) arithmetic: Arithmetic,
+    pub(crate) record_steps: bool,
 }
 
 impl Default for Options {
@@ -179,6 +180,7 @@ impl Default for Options {
             output: Output::Steps,
             fixed_step: None,
             arithmetic: Arithmetic::Hairer,
+            record_steps: false,
         }
     }
 }
@@ -274,6 +276,13 @@ impl Options {
     /// steps where rounding decides them).
     pub fn arithmetic(mut self, a: Arithmetic) -> Self {
         self.arithmetic = a;
+        self
+    }
+    /// Record every attempted step — start, size, error norm, verdict, next size, stiffness
+    /// estimate — in [`Solution::steps`](crate::Solution::steps) (default off). For
+    /// diagnosing step-size behaviour and for comparing with a `dopri5.f` run step by step.
+    pub fn record_steps(mut self, on: bool) -> Self {
+        self.record_steps = on;
         self
     }
 

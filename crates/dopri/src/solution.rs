@@ -28,6 +28,27 @@ pub struct Stats {
     pub nreject: usize,
 }
 
+/// One attempted step, recorded when [`Options::record_steps`](crate::Options::record_steps)
+/// is on: what a `dopri5.f` driver printing from inside the step loop would show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepRecord {
+    /// Where the step started.
+    pub t: f64,
+    /// Its size (signed: negative when integrating backwards).
+    pub h: f64,
+    /// Hairer's error norm `err = sqrt(1/n Σ (e_i/sk_i)²)`; the step is accepted when `err ≤ 1`
+    /// (fixed-step runs accept every finite one).
+    pub err: f64,
+    /// Whether the step was accepted.
+    pub accepted: bool,
+    /// Hairer's `HNEW`, the size the step-size controller proposes after this step: before
+    /// `|h| ≤ max_step` and the no-growth rule after a rejection, which the next record's `h`
+    /// shows; for the last step the `H` `dopri5.f` returns. (Fixed-step runs: `h`.)
+    pub h_new: f64,
+    /// `h·λ` of Hairer's stiffness test, when the test ran at this (accepted) step.
+    pub h_lambda: Option<f64>,
+}
+
 /// Dense-output store: per accepted step, its start, its (signed) size and Hairer's five
 /// `CONT` coefficient vectors, flat.
 #[derive(Clone, Debug, Default)]
@@ -90,6 +111,7 @@ pub struct Solution<S> {
     pub(crate) terminal: Option<usize>,
     pub(crate) stiff_at: Option<f64>,
     pub(crate) h_next: f64,
+    pub(crate) steps: Vec<StepRecord>,
 }
 
 impl<S: State> Solution<S> {
@@ -133,6 +155,11 @@ impl<S: State> Solution<S> {
     /// did and the options said [`Stiffness::Warn`](crate::Stiffness::Warn).
     pub fn stiff_at(&self) -> Option<f64> {
         self.stiff_at
+    }
+    /// Every attempted step in order, when
+    /// [`Options::record_steps`](crate::Options::record_steps) was on (empty otherwise).
+    pub fn steps(&self) -> &[StepRecord] {
+        &self.steps
     }
     /// The step size predicted for a next step (Hairer's `H` on return).
     pub fn next_step(&self) -> f64 {

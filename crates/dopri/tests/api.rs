@@ -516,3 +516,52 @@ fn problems_module_runs_every_named_problem() {
     assert!((sol.last().1[0] - h.exact(h.tf()).unwrap()[0]).abs() < 1e-6);
     let _ = Output::Steps;
 }
+
+#[test]
+fn step_records_cover_every_attempted_step() {
+    // Off by default.
+    let sol = integrate(osc, 0.0, &[1.0, 0.0], 10.0, &Options::default()).unwrap();
+    assert!(sol.steps().is_empty());
+    // On: one record per attempted step, the accepted ones tile [t0, tf] (here backwards,
+    // from an initial step far too large so that some are rejected).
+    let opts = Options::default()
+        .rtol(1e-8)
+        .atol(1e-8)
+        .h0(5.0)
+        .record_steps(true);
+    let sol = integrate(osc, 10.0, &[1.0, 0.0], 0.0, &opts).unwrap();
+    let (steps, stats) = (sol.steps(), sol.stats());
+    assert_eq!(steps.len(), stats.nstep);
+    assert_eq!(steps.iter().filter(|s| s.accepted).count(), stats.naccept);
+    assert!(steps.iter().filter(|s| !s.accepted).count() >= stats.nreject);
+    assert!(!steps[0].accepted, "h0 = 5 should be rejected");
+    let mut t = 10.0f64;
+    for s in steps {
+        assert!(s.h < 0.0 && s.h_new < 0.0, "backwards: {s:?}");
+        assert_eq!(s.t.to_bits(), t.to_bits());
+        assert_eq!(s.accepted, s.err <= 1.0);
+        if s.accepted {
+            t += s.h;
+        }
+    }
+    assert!(t.abs() < 1e-12, "ends at {t}");
+    assert_eq!(
+        steps.last().unwrap().h_new.to_bits(),
+        sol.next_step().to_bits()
+    );
+    // Fixed steps: every record accepted, h_new = h.
+    let sol = integrate(
+        osc,
+        0.0,
+        &[1.0, 0.0],
+        1.0,
+        &Options::default().fixed_step(0.25).record_steps(true),
+    )
+    .unwrap();
+    assert_eq!(sol.steps().len(), 4);
+    assert!(
+        sol.steps()
+            .iter()
+            .all(|s| s.accepted && s.h_new.to_bits() == s.h.to_bits())
+    );
+}
