@@ -277,6 +277,15 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
     for (a, b) in numbers(&fast["y"]).iter().zip(published) {
         assert!((a - b).abs() < 1e-9, "{a} vs {b}");
     }
+    // --steps: one entry per attempted step; the last proposes Hairer's returned h.
+    let traced = run(&["--steps"]);
+    let steps = traced["steps"].as_array().expect("steps");
+    assert_eq!(steps.len(), 238);
+    let rejected = steps.iter().filter(|s| s["accepted"] == false).count();
+    assert_eq!(rejected, 21);
+    let h_last = steps[237]["h_new"].as_f64().unwrap();
+    assert!((h_last - 5.258587607119909e-4).abs() <= 1e-15 * 5.258587607119909e-4);
+    assert!(v.get("steps").is_none(), "steps only with --steps");
     assert_input_error(&fivelink(&["ode", "lorenz"], &dir), "lorenz");
     assert_input_error(&fivelink(&["ode", "vdp", "--rtol", "-1"], &dir), "tol");
     assert_input_error(
@@ -416,5 +425,38 @@ fn check_passes_on_the_blessed_baseline_and_fails_on_a_perturbed_one() {
     assert_eq!(
         std::fs::read_to_string(&baseline).unwrap(),
         serde_json::to_string_pretty(&v).unwrap()
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn a_reader_that_stops_early_ends_the_run_quietly() {
+    // `fivelink ode … --steps | head -1`: the step table of a long run (~3000 steps, 400 kB,
+    // far more than a pipe buffers) outlives its reader. The process must end by SIGPIPE like `cat`, not panic with
+    // a backtrace on stderr.
+    use std::io::Read;
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::Stdio;
+    let dir = scratch("sigpipe");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fivelink"))
+        .args([
+            "ode", "vdp", "--rtol", "1e-10", "--atol", "1e-10", "--steps",
+        ])
+        .current_dir(&dir)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the fivelink binary runs");
+    let mut first = [0u8; 64];
+    let mut stdout = child.stdout.take().unwrap();
+    stdout.read_exact(&mut first).unwrap();
+    drop(stdout);
+    let out = child.wait_with_output().unwrap();
+    // SIGPIPE is 13 on every Unix this runs on (POSIX fixes it for XSI systems).
+    assert_eq!(out.status.signal(), Some(13), "status {:?}", out.status);
+    assert!(
+        out.stderr.is_empty(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
     );
 }

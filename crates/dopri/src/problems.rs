@@ -393,6 +393,9 @@ pub struct Run {
     pub exact: Option<Vec<f64>>,
     /// Where the stiffness test fired, if it did.
     pub stiff_at: Option<f64>,
+    /// Every attempted step, when the options asked for them
+    /// ([`Options::record_steps`](crate::Options::record_steps)); empty otherwise.
+    pub steps: Vec<crate::StepRecord>,
 }
 
 fn run_one<const N: usize, P: Problem<N>>(p: &P, opts: &Options) -> Result<Run, Error> {
@@ -405,6 +408,7 @@ fn run_one<const N: usize, P: Problem<N>>(p: &P, opts: &Options) -> Result<Run, 
         y: y.to_vec(),
         exact: p.exact(t).map(|v| v.to_vec()),
         stiff_at: sol.stiff_at(),
+        steps: sol.steps().to_vec(),
     })
 }
 

@@ -77,6 +77,7 @@ pub struct CaseArgs {
 
 /// Parse the arguments, run the command, and turn the outcome into an exit code.
 pub fn main() -> ExitCode {
+    restore_sigpipe();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -112,6 +113,21 @@ pub fn main() -> ExitCode {
             eprintln!("fivelink: {e}");
             ExitCode::from(e.exit_code())
         }
+    }
+}
+
+/// Lets a closed standard output end the process quietly, as it does `cat` or `grep`
+/// (`fivelink ode … --steps | head`): the Rust runtime ignores SIGPIPE, so every `println!`
+/// after the reader has gone would panic with a backtrace instead. Killed by the signal, the
+/// process exits with status 141, never 0, so a pipeline with `pipefail` still sees it.
+/// Files are unaffected: they are written atomically (see `atomic`) and only stdout raises
+/// the signal.
+fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in `main`, before any other thread exists; SIG_DFL is a
+    // valid disposition for SIGPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }
 

@@ -32,6 +32,9 @@ pub struct OdeArgs {
     /// small systems; may take other steps where rounding decides them).
     #[arg(long, value_enum, default_value_t = ArithmeticArg::Hairer)]
     pub arithmetic: ArithmeticArg,
+    /// Also list every attempted step (t, h, err, accepted, h_new, h·λ): JSON key `steps`.
+    #[arg(long)]
+    pub steps: bool,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
@@ -78,6 +81,27 @@ pub struct OdeOutput {
     /// Where Hairer's stiffness test fired (a warning; the integration went on), if it did.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stiff_at: Option<f64>,
+    /// Every attempted step, with `--steps`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<Vec<StepOutput>>,
+}
+
+/// One attempted step in `fivelink ode --steps` (see [`dopri::StepRecord`]).
+#[derive(Debug, Serialize)]
+pub struct StepOutput {
+    /// Start of the step.
+    pub t: f64,
+    /// Its size.
+    pub h: f64,
+    /// Hairer's error norm (accepted when ≤ 1).
+    pub err: f64,
+    /// Whether it was accepted.
+    pub accepted: bool,
+    /// Hairer's proposed next size `HNEW`.
+    pub h_new: f64,
+    /// The stiffness estimate h·λ where the test ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h_lambda: Option<f64>,
 }
 
 /// Run `fivelink ode`.
@@ -85,7 +109,8 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
     let mut opts = dopri::Options::default()
         .rtol(args.rtol)
         .atol(args.atol)
-        .arithmetic(args.arithmetic.into());
+        .arithmetic(args.arithmetic.into())
+        .record_steps(args.steps);
     if let Some(h0) = args.h0 {
         opts = opts.h0(h0);
     }
@@ -108,6 +133,19 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
         y: run.y,
         exact: run.exact,
         stiff_at: run.stiff_at,
+        steps: args.steps.then(|| {
+            run.steps
+                .iter()
+                .map(|s| StepOutput {
+                    t: s.t,
+                    h: s.h,
+                    err: s.err,
+                    accepted: s.accepted,
+                    h_new: s.h_new,
+                    h_lambda: s.h_lambda,
+                })
+                .collect()
+        }),
     };
     if args.json {
         return print_json(&out);
@@ -133,6 +171,23 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
     }
     if let Some(t) = out.stiff_at {
         println!("  note: Hairer's stiffness test fired at t = {t}");
+    }
+    if let Some(steps) = &out.steps {
+        println!(
+            "  {:>6}  {:>22}  {:>22}  {:>22}  {:8}  {:>22}",
+            "step", "t", "h", "err", "", "h_new"
+        );
+        for (k, s) in steps.iter().enumerate() {
+            println!(
+                "  {:>6}  {:>22.15e}  {:>22.15e}  {:>22.15e}  {:8}  {:>22.15e}",
+                k + 1,
+                s.t,
+                s.h,
+                s.err,
+                if s.accepted { "accepted" } else { "rejected" },
+                s.h_new
+            );
+        }
     }
     Ok(())
 }
