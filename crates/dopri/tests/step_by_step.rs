@@ -219,8 +219,7 @@ fn robertson_every_accepted_state_as_printed() {
         }
     }
     // The final line: Hairer's predicted next step.
-    let h_line = text.lines().find(|l| l.starts_with("h =")).expect("h =");
-    assert!(printed(sol.next_step(), field(h_line, "h")));
+    assert!(printed(sol.next_step(), printed_h(&text)));
 }
 
 /// Dense output lines `step = …, x = X, y = …` after the initial point, with X as the driver
@@ -239,53 +238,63 @@ fn dense_lines(text: &str, dx: f64) -> Vec<(f64, Vec<f64>)> {
         .collect()
 }
 
-#[test]
-fn dense_output_as_printed() {
-    // y' = −50(y − cos t) with output every 0.1 and the Arenstorf orbit with output every
-    // 1.0: Hairer's CONTD5 evaluated at the output times in the step containing them.
-    let eq1 = dense_lines(&data("hairer_wanner_eq1.txt"), 0.1);
-    assert_eq!(eq1.len(), 14);
-    let p = CosineDecay::default();
+/// Solves `p` with `opts` and compares the dense output with the `points` lines of `file`
+/// printed every `dx`, and the next step with the file's final `h =`.
+fn check_dense<const N: usize, P: Problem<N>>(
+    p: &P,
+    opts: &Options,
+    file: &str,
+    dx: f64,
+    points: usize,
+) {
+    let text = data(file);
+    let lines = dense_lines(&text, dx);
+    assert_eq!(lines.len(), points, "{file}");
     let sol = integrate(
-        |t, y: &[f64; 1], dy: &mut [f64; 1]| p.rhs(t, y, dy),
-        0.0,
+        |t, y: &[f64; N], dy: &mut [f64; N]| p.rhs(t, y, dy),
+        p.t0(),
         &p.y0(),
         p.tf(),
-        &Options::default().rtol(1e-4).atol(1e-4).h0(1e-4),
+        opts,
     )
     .unwrap();
-    for (x, y) in &eq1 {
-        assert!(
-            printed(sol.eval(*x)[0], y[0]),
-            "t = {x}: {:e} vs {:e}",
-            sol.eval(*x)[0],
-            y[0]
-        );
-    }
-    let h_line = data("hairer_wanner_eq1.txt");
-    let h_line = h_line.lines().find(|l| l.starts_with("h =")).expect("h =");
-    assert!(printed(sol.next_step(), field(h_line, "h")));
-
-    let aren = dense_lines(&data("arenstorf.txt"), 1.0);
-    assert_eq!(aren.len(), 17);
-    let a = Arenstorf::default();
-    let sol = integrate(
-        |t, y: &[f64; 4], dy: &mut [f64; 4]| a.rhs(t, y, dy),
-        0.0,
-        &a.y0(),
-        a.tf(),
-        &Options::default().rtol(1e-7).atol(1e-7).h0(1e-4),
-    )
-    .unwrap();
-    for (x, y) in &aren {
+    for (x, y) in &lines {
         let ours = sol.eval(*x);
-        for i in 0..4 {
+        for i in 0..N {
             assert!(
                 printed(ours[i], y[i]),
-                "t = {x}, y[{i}]: {:e} vs {:e}",
+                "{file}: t = {x}, y[{i}]: {:e} vs {:e}",
                 ours[i],
                 y[i]
             );
         }
     }
+    assert!(
+        printed(sol.next_step(), printed_h(&text)),
+        "{file}: next step"
+    );
+}
+
+/// The `h = …` line at the end of a log: Hairer's `H` on return.
+fn printed_h(text: &str) -> f64 {
+    field(
+        text.lines().find(|l| l.starts_with("h =")).expect("h ="),
+        "h",
+    )
+}
+
+#[test]
+fn dense_output_as_printed() {
+    // y' = −50(y − cos t) with output every 0.1 and the Arenstorf orbit with output every
+    // 1.0: Hairer's CONTD5 evaluated at the output times in the step containing them.
+    let opts = Options::default().rtol(1e-4).atol(1e-4).h0(1e-4);
+    check_dense(
+        &CosineDecay::default(),
+        &opts,
+        "hairer_wanner_eq1.txt",
+        0.1,
+        14,
+    );
+    let opts = Options::default().rtol(1e-7).atol(1e-7).h0(1e-4);
+    check_dense(&Arenstorf::default(), &opts, "arenstorf.txt", 1.0, 17);
 }
