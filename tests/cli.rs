@@ -286,6 +286,17 @@ fn ode_reproduces_hairers_published_arenstorf_run() {
     let h_last = steps[237]["h_new"].as_f64().unwrap();
     assert!((h_last - 5.258587607119909e-4).abs() <= 1e-15 * 5.258587607119909e-4);
     assert!(v.get("steps").is_none(), "steps only with --steps");
+    // Hairer's Van der Pol run with NSTIFF = 1 warns three times (step_by_step.rs).
+    let vdp = json(&fivelink(
+        &[
+            "ode", "vdp", "--rtol", "1e-3", "--atol", "1e-3", "--h0", "1e-4", "--nstiff", "1",
+            "--json",
+        ],
+        &dir,
+    ));
+    assert_eq!(vdp["nstep"], 426);
+    assert_eq!(vdp["stiff_warnings"].as_array().map(Vec::len), Some(3));
+    assert_eq!(vdp["stiff_at"], vdp["stiff_warnings"][0]);
     assert_input_error(&fivelink(&["ode", "lorenz"], &dir), "lorenz");
     assert_input_error(&fivelink(&["ode", "vdp", "--rtol", "-1"], &dir), "tol");
     assert_input_error(

@@ -332,7 +332,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
     let mut hlamb = 0.0;
     let mut iasti = 0usize;
     let mut nonsti = 0usize;
-    let mut stiff_at = None;
+    let mut stiff_at: Vec<f64> = Vec::new();
     let mut nonfinite = false;
     let t_end;
     let record = opts.record_steps;
@@ -473,7 +473,7 @@ fn dopcor<const HAIRER: bool, const FMA: bool, S: State, F: FnMut(f64, &S, &mut 
                         match opts.stiffness {
                             Stiffness::Error => return Err(Error::Stiff { t: x }),
                             _ => {
-                                stiff_at.get_or_insert(x);
+                                stiff_at.push(x);
                             }
                         }
                     }

@@ -391,8 +391,10 @@ pub struct Run {
     pub y: Vec<f64>,
     /// Exact final state, where known.
     pub exact: Option<Vec<f64>>,
-    /// Where the stiffness test fired, if it did.
+    /// Where the stiffness test first fired, if it did.
     pub stiff_at: Option<f64>,
+    /// Every time it fired (see [`Solution::stiff_warnings`](crate::Solution::stiff_warnings)).
+    pub stiff_warnings: Vec<f64>,
     /// Every attempted step, when the options asked for them
     /// ([`Options::record_steps`](crate::Options::record_steps)); empty otherwise.
     pub steps: Vec<crate::StepRecord>,
@@ -408,6 +410,7 @@ fn run_one<const N: usize, P: Problem<N>>(p: &P, opts: &Options) -> Result<Run, 
         y: y.to_vec(),
         exact: p.exact(t).map(|v| v.to_vec()),
         stiff_at: sol.stiff_at(),
+        stiff_warnings: sol.stiff_warnings().to_vec(),
         steps: sol.steps().to_vec(),
     })
 }

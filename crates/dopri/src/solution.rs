@@ -109,7 +109,7 @@ pub struct Solution<S> {
     pub(crate) f_calls: usize,
     pub(crate) events: Vec<EventHit<S>>,
     pub(crate) terminal: Option<usize>,
-    pub(crate) stiff_at: Option<f64>,
+    pub(crate) stiff_at: Vec<f64>,
     pub(crate) h_next: f64,
     pub(crate) steps: Vec<StepRecord>,
 }
@@ -151,10 +151,16 @@ impl<S: State> Solution<S> {
     pub fn terminal_event(&self) -> Option<&EventHit<S>> {
         self.terminal.and_then(|i| self.events.get(i))
     }
-    /// Start of the step at which Hairer's stiffness test fired for the 15th time, when it
-    /// did and the options said [`Stiffness::Warn`](crate::Stiffness::Warn).
+    /// Start of the step at which Hairer's stiffness test first counted 15 positive tests,
+    /// when it did and the options said [`Stiffness::Warn`](crate::Stiffness::Warn).
     pub fn stiff_at(&self) -> Option<f64> {
-        self.stiff_at
+        self.stiff_at.first().copied()
+    }
+    /// Every time the stiffness test fired (step starts, in order): `dopri5.f` warns each
+    /// time its counter of positive tests reaches 15, which can happen again after six
+    /// negative ones have reset it.
+    pub fn stiff_warnings(&self) -> &[f64] {
+        &self.stiff_at
     }
     /// Every attempted step in order, when
     /// [`Options::record_steps`](crate::Options::record_steps) was on (empty otherwise).

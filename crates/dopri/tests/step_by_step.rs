@@ -156,6 +156,21 @@ fn van_der_pol_every_step_and_stiffness_estimate_as_printed() {
         let sol = integrate(f, 0.0, &p.y0(), p.tf(), &opts).unwrap();
         // Fast: measured ≤ 6e-10 relative in err, h_new and h·λ; bound 1e-7.
         compare(sol.steps(), &log, arith, 1e-7);
+        // Warned three times, at the starts of accepted steps 32, 189 and 357 (below).
+        let accepted: Vec<f64> = sol
+            .steps()
+            .iter()
+            .filter(|s| s.accepted)
+            .map(|s| s.t)
+            .collect();
+        let at = [32, 189, 357].map(|k| accepted[k - 1].to_bits());
+        assert_eq!(
+            sol.stiff_warnings()
+                .iter()
+                .map(|t| t.to_bits())
+                .collect::<Vec<_>>(),
+            at
+        );
     }
     // The printed counters follow Hairer's rule from the printed h·λ: a test with h·λ > 3.25
     // counts towards stiffness (n_yes), six in a row below reset it (n_no). They reach 15

@@ -32,6 +32,9 @@ pub struct OdeArgs {
     /// small systems; may take other steps where rounding decides them).
     #[arg(long, value_enum, default_value_t = ArithmeticArg::Hairer)]
     pub arithmetic: ArithmeticArg,
+    /// Run Hairer's stiffness test every N accepted steps (NSTIFF; 0 never).
+    #[arg(long, default_value_t = 1000)]
+    pub nstiff: usize,
     /// Also list every attempted step (t, h, err, accepted, h_new, h·λ): JSON key `steps`.
     #[arg(long)]
     pub steps: bool,
@@ -81,6 +84,9 @@ pub struct OdeOutput {
     /// Where Hairer's stiffness test fired (a warning; the integration went on), if it did.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stiff_at: Option<f64>,
+    /// Every time the stiffness test fired (dopri5.f warns each time), if it did.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stiff_warnings: Vec<f64>,
     /// Every attempted step, with `--steps`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<Vec<StepOutput>>,
@@ -110,7 +116,8 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
         .rtol(args.rtol)
         .atol(args.atol)
         .arithmetic(args.arithmetic.into())
-        .record_steps(args.steps);
+        .record_steps(args.steps)
+        .nstiff(args.nstiff);
     if let Some(h0) = args.h0 {
         opts = opts.h0(h0);
     }
@@ -133,6 +140,7 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
         y: run.y,
         exact: run.exact,
         stiff_at: run.stiff_at,
+        stiff_warnings: run.stiff_warnings,
         steps: args.steps.then(|| {
             run.steps
                 .iter()
@@ -169,8 +177,12 @@ pub fn run(args: &OdeArgs) -> Result<(), CliError> {
             .fold(0.0, f64::max);
         println!("  exact {ex:?}  (max error {err:.3e})");
     }
-    if let Some(t) = out.stiff_at {
-        println!("  note: Hairer's stiffness test fired at t = {t}");
+    if !out.stiff_warnings.is_empty() {
+        let ts: Vec<String> = out.stiff_warnings.iter().map(|t| t.to_string()).collect();
+        println!(
+            "  note: Hairer's stiffness test fired at t = {}",
+            ts.join(", ")
+        );
     }
     if let Some(steps) = &out.steps {
         println!(
