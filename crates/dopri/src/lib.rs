@@ -20,7 +20,7 @@
 //! * statistics counted as Hairer counts them (see [`Stats`]);
 //! * by default `dopri5.f`'s floating-point operations in its order, bit for bit
 //!   ([`Arithmetic::Hairer`]); [`Arithmetic::Fast`] arranges the same formulas for speed
-//!   (~25 % faster on small systems) at the price of rounding differences that can change the
+//!   (~23 % less time on small systems) at the price of rounding differences that can change the
 //!   steps where rounding decides them.
 //!
 //! On top: Shampine's continuous extension (Hairer's `CONTD5`) for value and derivative

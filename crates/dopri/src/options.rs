@@ -101,7 +101,7 @@ pub enum Arithmetic {
     /// where the CPU has it: x86-64 with FMA, detected at run time, and aarch64), the error
     /// sum without its square root, and the step-size factor `err^{0.2−0.75β}/facold^β` from
     /// one logarithm and one exponential instead of two `pow`, a square root and three
-    /// divisions. About 25 % faster than [`Arithmetic::Hairer`] on small non-stiff systems
+    /// divisions. It takes ~23 % less time than [`Arithmetic::Hairer`] on small non-stiff systems
     /// (`cargo bench -p dopri --bench arenstorf`). The results differ from Hairer's by
     /// rounding, and between CPUs with and without FMA.
     ///
@@ -272,7 +272,7 @@ impl Options {
         self
     }
     /// How the step's arithmetic is arranged (default [`Arithmetic::Hairer`], `dopri5.f` bit
-    /// for bit; [`Arithmetic::Fast`] is ~20 % faster on small systems but may take other
+    /// for bit; [`Arithmetic::Fast`] takes ~23 % less time on small systems but may take other
     /// steps where rounding decides them).
     pub fn arithmetic(mut self, a: Arithmetic) -> Self {
         self.arithmetic = a;

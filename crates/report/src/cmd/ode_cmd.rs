@@ -28,7 +28,7 @@ pub struct OdeArgs {
     /// Eccentricity of kepler.
     #[arg(long)]
     pub ecc: Option<f64>,
-    /// Arithmetic of the steps: `hairer` (dopri5.f bit for bit) or `fast` (~20 % faster on
+    /// Arithmetic of the steps: `hairer` (dopri5.f bit for bit) or `fast` (~23 % less time on
     /// small systems; may take other steps where rounding decides them).
     #[arg(long, value_enum, default_value_t = ArithmeticArg::Hairer)]
     pub arithmetic: ArithmeticArg,
