@@ -109,8 +109,8 @@ pub enum Arithmetic {
     /// well-conditioned problems, but not always where the error estimate is rounding noise
     /// or the step size is limited by stability: of 3772 runs of the reference problems
     /// (tolerances 1e-2 to 1e-12, `atol/rtol` from 1e-3 to 10;
-    /// `cargo run --release -p dopri --example arithmetic_scan`) 129 (3.4 %) took a different
-    /// number of steps: 84 of 2296 for Van der Pol (stiff for small ε), 39 of 328 for
+    /// `cargo run --release -p dopri --example arithmetic_scan`) 133 (3.5 %) took a different
+    /// number of steps: 88 of 2296 for Van der Pol (stiff for small ε), 39 of 328 for
     /// Arenstorf (most with `atol = 1e-3·rtol`), 6 of 820 for Kepler, none for the
     /// oscillator and y' = −50(y − cos t).
     Fast,
