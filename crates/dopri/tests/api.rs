@@ -544,6 +544,8 @@ fn step_records_cover_every_attempted_step() {
             t += s.h;
         }
     }
+    // The integrator lands on tf exactly; the test's running sum of the step sizes, which
+    // differs from it only in the last step, ends within a few ulps of 10: bound 1e-12.
     assert!(t.abs() < 1e-12, "ends at {t}");
     assert_eq!(
         steps.last().unwrap().h_new.to_bits(),

@@ -123,11 +123,13 @@ fn a_zero_error_estimate_grows_the_step_by_fac_max_in_both() {
     let a = integrate(f, 0.0, &[1.0], 1e3, &h).unwrap();
     let b = integrate(f, 0.0, &[1.0], 1e3, &fa).unwrap();
     assert_eq!(a.stats(), b.stats());
-    // Hairer divides by FACC2 = 1/10, Fast multiplies by 10: the times agree to rounding.
+    // Hairer divides by FACC2 = 1/10, Fast multiplies by 10: each step size differs by at
+    // most an ulp or two, and the ~10 times summed from them by ~1e-15 relative; bound 1e-14.
     for (p, q) in a.times().iter().zip(b.times()) {
         assert!((p - q).abs() <= 1e-14 * p.abs(), "{p} vs {q}");
     }
-    // 1e-6 → 1e-5 → … → 1e2: steps of 1e-6·10^k, then the rest to 1e3 in steps ≤ max_step.
+    // 1e-6 → 1e-5 → … → 1e1: steps of 1e-6·10^(k−1). Read back as differences of times
+    // t_k ≈ 1.11·step, so they carry a few ulps of t_k; bound 1e-12 relative.
     let t = a.times();
     for k in 1..=8 {
         let step = t[k] - t[k - 1];
@@ -148,11 +150,15 @@ fn special_cases_are_handled_alike() {
         let f = |t: f64, y: &[f64; 1], dy: &mut [f64; 1]| {
             dy[0] = if t > 0.5 { f64::NAN } else { -y[0] }
         };
+        // The failing steps shrink h until 0.1|h| ≤ uround·|t| (~1e-15) just past 0.5, but
+        // the last accepted step may end anywhere below the first failing one; as in api.rs,
+        // within 1e-6.
         match integrate(f, 0.0, &[1.0], 1.0, &o) {
             Err(Error::NonFinite { t }) => assert!((t - 0.5).abs() < 1e-6, "t = {t}"),
             other => panic!("{:?}: expected NonFinite, got {other:?}", o),
         }
-        // Blow-up of y' = y² at t = 1.
+        // Blow-up of y' = y² at t = 1: the step-size limit is reached within ~1e-6 of the
+        // singularity (api.rs).
         let g = |_t: f64, y: &[f64; 1], dy: &mut [f64; 1]| dy[0] = y[0] * y[0];
         match integrate(g, 0.0, &[1.0], 2.0, &o.clone().rtol(1e-8).atol(1e-8)) {
             Err(Error::StepTooSmall { t, .. }) | Err(Error::NonFinite { t }) => {
@@ -243,6 +249,9 @@ fn fixed_steps_events_and_dense_output_agree_to_rounding() {
         }
         out.push((times, sol.eval(3.3)));
     }
+    // The two dense outputs differ by the arithmetics' rounding accumulated over the run
+    // (~1e-14 on a neutrally stable oscillator), and Brent locates each zero to 1e-12
+    // relative on its own interpolant: bound 1e-12 for both.
     for (p, q) in out[0].0.iter().zip(&out[1].0) {
         assert!((p - q).abs() < 1e-12);
     }
