@@ -122,12 +122,12 @@ pub struct WorstPoint {
     pub printed: f64,
     /// True value there.
     pub truth: f64,
-    /// θ at the point.
-    pub theta: [f64; 5],
-    /// θ̇ at the point.
-    pub dtheta: [f64; 5],
-    /// t at the point.
-    pub t: f64,
+    /// The coordinates at the point (θ1..θ5; a robot file's, in file order).
+    pub theta: Vec<f64>,
+    /// Their velocities.
+    pub dtheta: Vec<f64>,
+    /// t at the point (the five-link's gait time; `None` for a robot file).
+    pub t: Option<f64>,
 }
 
 /// The outcome of one claim under one reading.
@@ -143,11 +143,8 @@ pub struct Judgement {
     pub worst: Option<WorstPoint>,
 }
 
-fn input(env: &[f64], name: &str) -> f64 {
-    Registry::get().quantity(name).map_or(f64::NAN, |q| env[q])
-}
-
-/// Judges `body` (the printed or corrected expression of `claim`) under reading `r`.
+/// Judges `body` (the printed or corrected expression of `claim`, read against `reg`)
+/// under reading `r`.
 pub fn judge(
     claim: &Claim,
     body: &Body,
@@ -155,8 +152,8 @@ pub fn judge(
     defs: &Definitions,
     truth: &dyn TruthSource,
     r: usize,
+    reg: &Registry,
 ) -> Judgement {
-    let reg = Registry::get();
     let tables = truth.tables(r, claim.at);
     let mut max_diff = 0.0f64;
     let mut scale = 0.0f64;
@@ -222,8 +219,6 @@ pub fn judge(
             };
             if worst.is_none() || d > max_diff {
                 max_diff = max_diff.max(d);
-                let th = |i: usize| input(env, &format!("th{i}"));
-                let dth = |i: usize| input(env, &format!("dth{i}"));
                 worst = Some(WorstPoint {
                     point: p,
                     sample: table.sample.clone(),
@@ -234,9 +229,9 @@ pub fn judge(
                         .map_or_else(|| format!("#{k}"), |&q| reg.name(q).to_string()),
                     printed: *pv,
                     truth: *tv,
-                    theta: [th(1), th(2), th(3), th(4), th(5)],
-                    dtheta: [dth(1), dth(2), dth(3), dth(4), dth(5)],
-                    t: input(env, "t"),
+                    theta: reg.coordinates().iter().map(|&q| env[q]).collect(),
+                    dtheta: reg.velocities().iter().map(|&q| env[q]).collect(),
+                    t: reg.quantity("t").map(|q| env[q]),
                 });
             }
         }

@@ -276,11 +276,16 @@ pub fn run(ledger: &Ledger) -> Vec<ConsistencyResult> {
             residual: worst,
         });
     }
-    if let Some(v) = ledger.auxiliary().iter().find(|a| a.id == "V_geom") {
+    if let Some(v) = ledger
+        .auxiliary()
+        .iter()
+        .find(|a| a.id == "V_geom")
+        .and_then(|a| a.scalar())
+    {
         let mut pairs: Vec<Pair> = Vec::new();
         for (i, g) in gs.iter().enumerate() {
             let Some(g) = g else { continue };
-            let dv = partial_or_zero(&v.expr, qn(&format!("th{}", i + 1)));
+            let dv = partial_or_zero(v, qn(&format!("th{}", i + 1)));
             let g = (*g).clone();
             pairs.push((
                 format!("G{}~dV/dth{}", i + 1, i + 1),
@@ -479,7 +484,7 @@ fn closed_form(ledger: &Ledger, envs: &[Vec<f64>], corrected: bool) -> Vec<Consi
         if !any {
             return Vec::new();
         }
-        Definitions::build(&m)
+        Definitions::build(&m, Registry::five_link())
     } else {
         ledger.definitions().clone()
     };

@@ -2,15 +2,18 @@
 //! per-claim errors that name file, line and id.
 //!
 //! The schema is documented in the header of `derivations/arous-boubaker-2014/claims.toml`
-//! and in the README (ledger section). A claim that does not parse, uses an unknown symbol or names an
-//! unknown target becomes a [`ClaimError`]; the other claims load normally.
+//! and in the README (ledger section). Every name is resolved against one [`Registry`]: the
+//! five-link's, or a robot file's ([`crate::robot`]). A claim that does not parse, uses an
+//! unknown symbol or names an unknown target becomes a [`ClaimError`]; the other claims load
+//! normally. `paper.toml`, the file that names a paper's robot file, is not a claims file and
+//! is skipped.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::expr::{Expr, ExprError, MatExpr};
+use crate::expr::{Expr, ExprError, Literal, MatExpr};
 use crate::registry::Registry;
 
 /// Where a claim is evaluated.
@@ -19,8 +22,13 @@ use crate::registry::Registry;
 pub enum At {
     /// Seeded random θ, θ̇, t, with perturbed robot and gait parameters.
     Random,
-    /// θ = θeq = (π/2, …, π/2), θ̇ = 0 (the paper's "|θeq" constants); t still random.
+    /// θ = θeq = (π/2, …, π/2), θ̇ = 0 (the paper's "|θeq" constants); t still random. The
+    /// five-link paper's only.
     ThetaEq,
+    /// A heel-strike configuration of a robot file with `[walking]`: the swing point on the
+    /// ground, ahead of the stance contact, the rest random ([`crate::robot`]). Robot files
+    /// only.
+    HeelStrike,
 }
 
 /// The body of a claim: its printed (or corrected) expression.
@@ -93,15 +101,38 @@ pub struct Claim {
     pub note: Option<String>,
 }
 
-/// An auxiliary expression (not a printed claim) used by consistency checks.
+/// An auxiliary expression (not a printed claim): a scalar used by consistency checks
+/// (`V_geom`), or a named vector or matrix of scalar expressions that matrix-form claims may
+/// use by its id (Goswami's `Qm`, `Qp`).
 #[derive(Clone, Debug)]
 pub struct Auxiliary {
-    /// Its id (e.g. `V_geom`).
+    /// Its id (e.g. `V_geom`, `Qm`).
     pub id: String,
-    /// The expression.
-    pub expr: Expr,
+    /// Rows (1 for a scalar).
+    pub rows: usize,
+    /// Columns (1 for a scalar or a vector).
+    pub cols: usize,
+    /// The entries, row-major (one for a scalar).
+    pub entries: Vec<Expr>,
     /// What it is.
     pub note: Option<String>,
+}
+
+impl Auxiliary {
+    /// The expression of a scalar auxiliary (`expr` a string); `None` for a vector or matrix.
+    pub fn scalar(&self) -> Option<&Expr> {
+        (self.rows * self.cols == 1).then(|| &self.entries[0])
+    }
+
+    /// As a named matrix of the matrix language.
+    pub fn literal(&self) -> Literal {
+        Literal {
+            name: self.id.clone(),
+            rows: self.rows,
+            cols: self.cols,
+            entries: self.entries.clone(),
+        }
+    }
 }
 
 /// A claim (or auxiliary entry) that could not be loaded; the others still are.
@@ -144,6 +175,9 @@ pub enum LedgerError {
         /// The directory.
         dir: String,
     },
+    /// A robot file's claims cannot be checked (its vocabulary, model or truth).
+    #[error(transparent)]
+    Robot(#[from] crate::robot::RobotError),
 }
 
 #[derive(Deserialize)]
@@ -180,7 +214,7 @@ struct RawClaim {
 #[serde(deny_unknown_fields)]
 struct RawAux {
     id: String,
-    expr: String,
+    expr: toml::Value,
     note: Option<String>,
 }
 
@@ -193,8 +227,7 @@ fn line_of(text: &str, offset: usize) -> usize {
 }
 
 /// Resolves a target name: a quantity or a family.
-fn resolve_target(name: &str) -> Option<Target> {
-    let reg = Registry::get();
+fn resolve_target(name: &str, reg: &Registry) -> Option<Target> {
     if let Some(q) = reg.quantity(name) {
         let fam = reg.family_of(q);
         return Some(Target {
@@ -214,16 +247,24 @@ fn resolve_target(name: &str) -> Option<Target> {
     })
 }
 
+/// What names resolve against while a file is read: the registry and the named matrices.
+#[derive(Clone, Copy)]
+struct Vocabulary<'a> {
+    reg: &'a Registry,
+    literals: &'a [Literal],
+}
+
 fn body_from(
     value: &toml::Value,
     form: Option<&str>,
     target: &Target,
     aliases: &HashMap<String, String>,
+    vocab: Vocabulary<'_>,
 ) -> Result<(Body, String), String> {
     let err = |e: ExprError, t: &str| format!("expression `{t}` {e}");
     match (form, value) {
         (Some("matrix"), toml::Value::String(s)) => {
-            let m = MatExpr::parse(s, aliases).map_err(|e| err(e, s))?;
+            let m = MatExpr::parse(s, aliases, vocab.reg, vocab.literals).map_err(|e| err(e, s))?;
             // Dry run with harmless values to catch shape errors now.
             let v = m.eval_with(&mut |_| 0.5).map_err(|e| err(e, s))?;
             if (v.nrows(), v.ncols()) != target.shape {
@@ -241,8 +282,31 @@ fn body_from(
         (Some("matrix"), _) => Err("form = \"matrix\" needs one string".into()),
         (Some(f), _) if f != "scalar" && f != "entries" => Err(format!("unknown form `{f}`")),
         (_, v) => {
-            let mut texts: Vec<String> = Vec::new();
-            let mut rows_txt: Vec<String> = Vec::new();
+            let (texts, rows_txt) = entry_texts(v)?;
+            if texts.len() != target.entries.len() {
+                return Err(format!(
+                    "{} entries written, target `{}` has {}",
+                    texts.len(),
+                    target.name,
+                    target.entries.len()
+                ));
+            }
+            let mut es = Vec::new();
+            for t in &texts {
+                es.push(Expr::parse(t, aliases, vocab.reg).map_err(|e| err(e, t))?);
+            }
+            Ok((Body::Entries(es), rows_txt.join(" | ")))
+        }
+    }
+}
+
+/// The entry texts of a string, an array of strings or an array of arrays of strings
+/// (row-major), and each row's text (entries joined by ", ").
+fn entry_texts(v: &toml::Value) -> Result<(Vec<String>, Vec<String>), String> {
+    let mut texts: Vec<String> = Vec::new();
+    let mut rows_txt: Vec<String> = Vec::new();
+    {
+        {
             match v {
                 toml::Value::String(s) => {
                     texts.push(s.clone());
@@ -270,24 +334,18 @@ fn body_from(
                 }
                 _ => return Err("`printed` must be a string or an array of strings".into()),
             }
-            if texts.len() != target.entries.len() {
-                return Err(format!(
-                    "{} entries written, target `{}` has {}",
-                    texts.len(),
-                    target.name,
-                    target.entries.len()
-                ));
-            }
-            let mut es = Vec::new();
-            for t in &texts {
-                es.push(Expr::parse(t, aliases).map_err(|e| err(e, t))?);
-            }
-            Ok((Body::Entries(es), rows_txt.join(" | ")))
         }
     }
+    Ok((texts, rows_txt))
 }
 
-fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, ClaimError> {
+fn claim_from(
+    table: toml::Table,
+    file: &Path,
+    line: usize,
+    vocab: Vocabulary<'_>,
+) -> Result<Claim, ClaimError> {
+    let reg = vocab.reg;
     let id_guess = table
         .get("id")
         .and_then(|v| v.as_str())
@@ -302,26 +360,30 @@ fn claim_from(table: toml::Table, file: &Path, line: usize) -> Result<Claim, Cla
     let raw: RawClaim = toml::Value::Table(table)
         .try_into()
         .map_err(|e: toml::de::Error| fail(e.message().to_string()))?;
-    let target = resolve_target(&raw.target)
+    let target = resolve_target(&raw.target, reg)
         .ok_or_else(|| fail(format!("unknown target `{}`", raw.target)))?;
-    let (printed, printed_text) =
-        body_from(&raw.printed, raw.form.as_deref(), &target, &raw.aliases)
-            .map_err(|m| fail(format!("printed: {m}")))?;
+    let (printed, printed_text) = body_from(
+        &raw.printed,
+        raw.form.as_deref(),
+        &target,
+        &raw.aliases,
+        vocab,
+    )
+    .map_err(|m| fail(format!("printed: {m}")))?;
     let (corrected, corrected_text) = match &raw.corrected {
         None => (None, None),
         Some(v) => {
-            let (b, t) = body_from(v, raw.form.as_deref(), &target, &raw.aliases)
+            let (b, t) = body_from(v, raw.form.as_deref(), &target, &raw.aliases, vocab)
                 .map_err(|m| fail(format!("corrected: {m}")))?;
             (Some(b), Some(t))
         }
     };
     let condition = match &raw.condition {
         None => None,
-        Some(c) => {
-            Some(Expr::parse(c, &raw.aliases).map_err(|e| fail(format!("condition `{c}` {e}")))?)
-        }
+        Some(c) => Some(
+            Expr::parse(c, &raw.aliases, reg).map_err(|e| fail(format!("condition `{c}` {e}")))?,
+        ),
     };
-    let reg = Registry::get();
     let mut uses_printed = Vec::new();
     for name in &raw.uses_printed {
         let name = raw.aliases.get(name).unwrap_or(name);
@@ -368,40 +430,42 @@ pub struct Loaded {
     pub errors: Vec<ClaimError>,
 }
 
-/// Parses one claims file's text (`file` is used in messages only).
-pub fn parse_str(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
-    let mut l = parse_file(text, file)?;
-    check_references(&mut l);
-    Ok(l)
+/// Parses one claims file's text against `reg` (`file` is used in messages only).
+pub fn parse_str(text: &str, file: &Path, reg: &Registry) -> Result<Loaded, LedgerError> {
+    let raw = read_raw(text, file)?;
+    let mut out = Loaded::default();
+    parse_auxiliary(&raw, reg, &mut out);
+    parse_claims(raw, reg, &mut out);
+    check_references(&mut out);
+    Ok(out)
 }
 
-fn parse_file(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
+/// One file, read as TOML but not yet resolved.
+struct RawText {
+    file: PathBuf,
+    text: String,
+    raw: RawFile,
+}
+
+fn read_raw(text: &str, file: &Path) -> Result<RawText, LedgerError> {
     let raw: RawFile = toml::from_str(text).map_err(|e| LedgerError::Toml {
         file: file.display().to_string(),
         message: e.to_string(),
     })?;
-    let mut out = Loaded::default();
-    for sp in raw.claim {
-        let line = line_of(text, sp.span().start);
-        match claim_from(sp.into_inner(), file, line) {
-            Ok(c) => {
-                if out.claims.iter().any(|o| o.id == c.id) {
-                    out.errors.push(ClaimError {
-                        file: file.display().to_string(),
-                        line,
-                        id: c.id.clone(),
-                        message: "duplicate id".into(),
-                    });
-                } else {
-                    out.claims.push(c);
-                }
-            }
-            Err(e) => out.errors.push(e),
-        }
-    }
-    for sp in raw.auxiliary {
-        let line = line_of(text, sp.span().start);
-        let table = sp.into_inner();
+    Ok(RawText {
+        file: file.to_path_buf(),
+        text: text.to_string(),
+        raw,
+    })
+}
+
+/// Reads the `[[auxiliary]]` tables of one file into `out` (before any claim, so that every
+/// claim of every file can use every named matrix).
+fn parse_auxiliary(raw: &RawText, reg: &Registry, out: &mut Loaded) {
+    let file = &raw.file;
+    for sp in &raw.raw.auxiliary {
+        let line = line_of(&raw.text, sp.span().start);
+        let table = sp.get_ref().clone();
         let id = table
             .get("id")
             .and_then(|v| v.as_str())
@@ -414,21 +478,92 @@ fn parse_file(text: &str, file: &Path) -> Result<Loaded, LedgerError> {
             message,
         };
         let parsed: Result<RawAux, _> = toml::Value::Table(table).try_into();
-        match parsed {
-            Err(e) => out.errors.push(fail(e.message().to_string())),
-            Ok(a) => match Expr::parse(&a.expr, &HashMap::new()) {
-                Ok(expr) => out.auxiliary.push(Auxiliary {
-                    id: a.id,
-                    expr,
-                    note: a.note,
-                }),
-                Err(e) => out
-                    .errors
-                    .push(fail(format!("expression `{}` {e}", a.expr))),
+        let a = match parsed {
+            Err(e) => {
+                out.errors.push(fail(e.message().to_string()));
+                continue;
+            }
+            Ok(a) => a,
+        };
+        if reg.contains(&a.id) || out.auxiliary.iter().any(|o| o.id == a.id) {
+            out.errors.push(fail(format!(
+                "auxiliary id `{}` is already a symbol or another auxiliary",
+                a.id
+            )));
+            continue;
+        }
+        let (rows, cols) = match &a.expr {
+            toml::Value::Array(r) => match r.first() {
+                Some(toml::Value::Array(c)) => (r.len(), c.len()),
+                _ => (r.len(), 1),
             },
+            _ => (1, 1),
+        };
+        let texts = match entry_texts(&a.expr) {
+            Ok((texts, _)) if texts.len() == rows * cols && !texts.is_empty() => texts,
+            Ok(_) => {
+                out.errors
+                    .push(fail("expr: rows of different lengths".into()));
+                continue;
+            }
+            Err(m) => {
+                out.errors.push(fail(format!("expr: {m}")));
+                continue;
+            }
+        };
+        let mut entries = Vec::with_capacity(texts.len());
+        for t in &texts {
+            match Expr::parse(t, &HashMap::new(), reg) {
+                Ok(e) => entries.push(e),
+                Err(e) => {
+                    out.errors.push(fail(format!("expression `{t}` {e}")));
+                    break;
+                }
+            }
+        }
+        if entries.len() == texts.len() {
+            out.auxiliary.push(Auxiliary {
+                id: a.id,
+                rows,
+                cols,
+                entries,
+                note: a.note,
+            });
         }
     }
-    Ok(out)
+}
+
+/// Reads the `[[claim]]` tables of one file into `out` (ids unique across `out`).
+fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) {
+    let literals: Vec<Literal> = out.auxiliary.iter().map(Auxiliary::literal).collect();
+    let vocab = Vocabulary {
+        reg,
+        literals: &literals,
+    };
+    let file = &raw.file;
+    let elsewhere = out.claims.len();
+    for sp in raw.raw.claim {
+        let line = line_of(&raw.text, sp.span().start);
+        match claim_from(sp.into_inner(), file, line, vocab) {
+            Ok(c) => {
+                if let Some(k) = out.claims.iter().position(|o| o.id == c.id) {
+                    out.errors.push(ClaimError {
+                        file: file.display().to_string(),
+                        line,
+                        id: c.id.clone(),
+                        message: if k < elsewhere {
+                            "duplicate id (already defined in another file)".into()
+                        } else {
+                            "duplicate id".into()
+                        },
+                    });
+                } else {
+                    out.claims.push(c);
+                }
+            }
+            Err(e) => out.errors.push(e),
+        }
+    }
 }
 
 /// Moves claims whose `torque_from` names no loaded claim into the errors.
@@ -451,8 +586,11 @@ fn check_references(l: &mut Loaded) {
     }
 }
 
-/// Reads every `*.toml` file of `dir` (sorted by name).
-pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
+/// The file of a paper's folder that names its robot file; not a claims file.
+pub const PAPER_FILE: &str = "paper.toml";
+
+/// Reads every `*.toml` file of `dir` (sorted by name) but `paper.toml`, against `reg`.
+pub fn load_dir(dir: &Path, reg: &Registry) -> Result<Loaded, LedgerError> {
     let io = |source| LedgerError::Io {
         path: dir.display().to_string(),
         source,
@@ -461,6 +599,7 @@ pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
         .map_err(io)?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter(|p| p.file_name().is_none_or(|n| n != PAPER_FILE))
         .collect();
     files.sort();
     if files.is_empty() {
@@ -468,27 +607,20 @@ pub fn load_dir(dir: &Path) -> Result<Loaded, LedgerError> {
             dir: dir.display().to_string(),
         });
     }
-    let mut all = Loaded::default();
+    let mut raws = Vec::with_capacity(files.len());
     for f in files {
         let text = std::fs::read_to_string(&f).map_err(|source| LedgerError::Io {
             path: f.display().to_string(),
             source,
         })?;
-        let l = parse_file(&text, &f)?;
-        for c in l.claims {
-            if all.claims.iter().any(|o| o.id == c.id) {
-                all.errors.push(ClaimError {
-                    file: f.display().to_string(),
-                    line: c.line,
-                    id: c.id.clone(),
-                    message: "duplicate id (already defined in another file)".into(),
-                });
-            } else {
-                all.claims.push(c);
-            }
-        }
-        all.auxiliary.extend(l.auxiliary);
-        all.errors.extend(l.errors);
+        raws.push(read_raw(&text, &f)?);
+    }
+    let mut all = Loaded::default();
+    for r in &raws {
+        parse_auxiliary(r, reg, &mut all);
+    }
+    for r in raws {
+        parse_claims(r, reg, &mut all);
     }
     check_references(&mut all);
     Ok(all)

@@ -24,9 +24,9 @@ pub struct Definitions {
 }
 
 impl Definitions {
-    /// Collects the definitions from scalar/entry claims, and ∂G_i/∂θ_j from the printed G_i.
-    pub fn build(claims: &[Claim]) -> Definitions {
-        let reg = Registry::get();
+    /// Collects the definitions from scalar/entry claims, and ∂G_i/∂q_j from the printed G_i
+    /// (the quantities of `reg`, the registry the claims were read against).
+    pub fn build(claims: &[Claim], reg: &Registry) -> Definitions {
         let mut defs = HashMap::new();
         for c in claims {
             if let Body::Entries(es) = &c.printed {
@@ -37,29 +37,23 @@ impl Definitions {
                 }
             }
         }
-        for i in 1..=5 {
-            let Some(gq) = reg.quantity(&format!("G{i}")) else {
-                continue;
-            };
-            let Some(g) = defs.get(&gq).cloned() else {
-                continue;
-            };
-            for j in 1..=5 {
-                let (Some(dq), Some(th)) = (
-                    reg.quantity(&format!("dG{i}_dth{j}")),
-                    reg.quantity(&format!("th{j}")),
-                ) else {
+        if let Some((gf, dgf)) = reg.gravity_families() {
+            for i in 0..gf.len() {
+                let Some(g) = defs.get(&(gf.offset + i)).cloned() else {
                     continue;
                 };
-                let d = match g.partial(th) {
-                    Ok(Some(d)) => d,
-                    Ok(None) => match Expr::parse("0", &HashMap::new()) {
-                        Ok(z) => z,
+                for (j, &th) in reg.coordinates().iter().enumerate().take(dgf.cols) {
+                    let dq = dgf.at(i, j);
+                    let d = match g.partial(th) {
+                        Ok(Some(d)) => d,
+                        Ok(None) => match Expr::parse("0", &HashMap::new(), reg) {
+                            Ok(z) => z,
+                            Err(_) => continue,
+                        },
                         Err(_) => continue,
-                    },
-                    Err(_) => continue,
-                };
-                defs.entry(dq).or_insert(d);
+                    };
+                    defs.entry(dq).or_insert(d);
+                }
             }
         }
         Definitions { defs }

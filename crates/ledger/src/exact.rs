@@ -34,6 +34,72 @@ use crate::check::Status;
 use crate::data::{At, Body, Claim};
 use crate::registry::{Kind, Registry};
 
+/// Where the exact truths of a claims file's derived quantities come from: the paper's
+/// five-link ([`FiveLink`]) or a robot file (`crate::robot`'s exact route).
+pub trait ExactTruth {
+    /// The registry the claims were read against.
+    fn registry(&self) -> &Registry;
+    /// Whether `s` is one of the model's own symbols (a parameter, coordinate or velocity),
+    /// left as it is in printed − true.
+    fn own(&self, s: &Symbol) -> bool;
+    /// Whether the input `name`, not one of the model's own symbols, may stand as an
+    /// independent indeterminate (the sampler varies it independently of everything else).
+    fn indeterminate(&self, name: &str) -> bool;
+    /// The exact truth of the derived quantity `name` where a claim at `at` is evaluated.
+    fn truth(&self, name: &str, at: At) -> Result<Expr, Sampled>;
+    /// printed − true, from the printed entry (its derived symbols already replaced by their
+    /// truths) and the truth of its target, where a claim at `at` is evaluated.
+    fn difference(&self, printed: &Expr, truth: &Expr, at: At) -> Result<Expr, Sampled>;
+    /// How generated corrections and differences are laid out.
+    fn style(&self) -> Style;
+}
+
+/// The exact truth of the paper's five-link in one reading (`derivations/arous-boubaker-2014`).
+pub struct FiveLink<'a> {
+    /// The symbolic model of the reading's convention.
+    pub model: &'a SymbolicModel,
+    /// The reading.
+    pub reading: &'a Reading,
+}
+
+impl ExactTruth for FiveLink<'_> {
+    fn registry(&self) -> &Registry {
+        Registry::five_link()
+    }
+    fn own(&self, s: &Symbol) -> bool {
+        let m = self.model;
+        m.parameters.iter().any(|(p, _)| p == s)
+            || m.coordinates.contains(s)
+            || m.velocities.contains(s)
+    }
+    fn indeterminate(&self, name: &str) -> bool {
+        // An input the model does not have (α, T, the gains, ...): an independent
+        // indeterminate, except t0, which the sampler never varies.
+        name != "t0"
+    }
+    fn truth(&self, name: &str, at: At) -> Result<Expr, Sampled> {
+        let no = || Sampled::NoExactTruth(name.to_string());
+        if at == At::ThetaEq {
+            if let Some(t) = constant_truth(self.model, name, self.reading) {
+                return Ok(t);
+            }
+            let t = truth(self.model, name).ok_or_else(no)?;
+            return at_theta_eq(self.model, &t).map_err(Sampled::NotExact);
+        }
+        truth(self.model, name).ok_or_else(no)
+    }
+    fn difference(&self, printed: &Expr, truth: &Expr, at: At) -> Result<Expr, Sampled> {
+        if at == At::ThetaEq {
+            let p = at_theta_eq(self.model, printed).map_err(Sampled::NotExact)?;
+            return Ok(&p - truth);
+        }
+        Ok(printed - truth)
+    }
+    fn style(&self) -> Style {
+        style()
+    }
+}
+
 /// The symbolic models of the paper's robot, `printed` then `hanging` (derived once per
 /// process; `None` if the derivation failed, which would be a bug the tests catch).
 pub fn models() -> Option<&'static [SymbolicModel; 2]> {
@@ -206,18 +272,27 @@ pub struct ExactVerdict {
 }
 
 /// The names of the target's entries, row-major.
-fn entry_names(claim: &Claim) -> Vec<&'static str> {
-    let reg = Registry::get();
+fn entry_names<'r>(claim: &Claim, reg: &'r Registry) -> Vec<&'r str> {
     claim.target.entries.iter().map(|&q| reg.name(q)).collect()
 }
 
-/// Judges `body` of `claim` exactly against `model` (the model of `reading`'s convention)
-/// under `reading`.
+/// Judges `body` of `claim` exactly against `model` (the five-link model of `reading`'s
+/// convention) under `reading`: [`judge_with`] and [`FiveLink`].
 pub fn judge(
     claim: &Claim,
     body: &Body,
     model: &SymbolicModel,
     reading: &Reading,
+) -> Result<ExactVerdict, Sampled> {
+    judge_with(claim, body, &FiveLink { model, reading })
+}
+
+/// Judges `body` of `claim` exactly against the truths of `exact` (see the module docs for
+/// which claims are in the exact class).
+pub fn judge_with(
+    claim: &Claim,
+    body: &Body,
+    exact: &dyn ExactTruth,
 ) -> Result<ExactVerdict, Sampled> {
     if claim.condition.is_some() {
         return Err(Sampled::Form("has a condition"));
@@ -234,59 +309,35 @@ pub fn judge(
     let Body::Entries(entries) = body else {
         return Err(Sampled::Form("matrix form"));
     };
-    let names = entry_names(claim);
+    let reg = exact.registry();
+    let names = entry_names(claim, reg);
     if entries.len() != names.len() {
         return Err(Sampled::Form("entries do not match the target"));
     }
-    let reg = Registry::get();
-    let own: Vec<&Symbol> = model
-        .parameters
-        .iter()
-        .map(|(s, _)| s)
-        .chain(&model.coordinates)
-        .chain(&model.velocities)
-        .collect();
-    let at_eq = claim.at == At::ThetaEq;
-    // The truth of a derived quantity where the claim is evaluated.
-    let truth_of = |name: &str| -> Result<Expr, Sampled> {
-        let no = || Sampled::NoExactTruth(name.to_string());
-        if at_eq {
-            if let Some(t) = constant_truth(model, name, reading) {
-                return Ok(t);
-            }
-            let t = truth(model, name).ok_or_else(no)?;
-            return at_theta_eq(model, &t).map_err(Sampled::NotExact);
-        }
-        truth(model, name).ok_or_else(no)
-    };
+    let at = claim.at;
     let mut difference = Vec::with_capacity(entries.len());
     let mut truths = Vec::with_capacity(entries.len());
     for (e, target) in entries.iter().zip(&names) {
         let mut printed = symbolic::parse(&e.text).map_err(Sampled::NotExact)?;
         for s in printed.symbols() {
-            if s.is_pi() || own.contains(&&s) {
+            if s.is_pi() || exact.own(&s) {
                 continue;
             }
             let q = reg
                 .quantity(s.name())
                 .ok_or_else(|| Sampled::NoExactTruth(s.name().to_string()))?;
             if reg.kind(q) == Kind::Input {
-                // An input the model does not have (α, T, the gains, ...): an independent
-                // indeterminate, except t0, which the sampler never varies.
-                if s.name() == "t0" {
+                if !exact.indeterminate(s.name()) {
                     return Err(Sampled::NoExactTruth(s.name().to_string()));
                 }
                 continue;
             }
             printed = printed
-                .substitute(&s, &truth_of(s.name())?)
+                .substitute(&s, &exact.truth(s.name(), at)?)
                 .map_err(Sampled::NotExact)?;
         }
-        if at_eq {
-            printed = at_theta_eq(model, &printed).map_err(Sampled::NotExact)?;
-        }
-        let t = truth_of(target)?;
-        difference.push(&printed - &t);
+        let t = exact.truth(target, at)?;
+        difference.push(exact.difference(&printed, &t, at)?);
         truths.push(t);
     }
     let status = if difference.iter().all(Expr::is_zero) {
@@ -317,17 +368,26 @@ pub fn names() -> Names {
 
 /// Each entry in the paper's style as exmex text.
 pub fn entries(entries: &[Expr]) -> Vec<String> {
-    let style = style();
+    entries_in(entries, &style())
+}
+
+/// Each entry laid out in `style`, as exmex text.
+pub fn entries_in(entries: &[Expr], style: &Style) -> Vec<String> {
     entries
         .iter()
-        .map(|e| print::exmex(&print::layout(e, &style)))
+        .map(|e| print::exmex(&print::layout(e, style)))
         .collect()
 }
 
 /// Entries in the paper's style as exmex text, joined as the claims' texts are (entries by
 /// "; " for a vector, rows by " | " for a matrix).
 pub fn joined(claim: &Claim, entries: &[Expr]) -> String {
-    let text = self::entries(entries);
+    joined_in(claim, entries, &style())
+}
+
+/// [`joined`] in `style`.
+pub fn joined_in(claim: &Claim, entries: &[Expr], style: &Style) -> String {
+    let text = entries_in(entries, style);
     let (rows, cols) = claim.target.shape;
     if rows * cols == 1 {
         return text.join("");
@@ -344,15 +404,24 @@ pub fn joined(claim: &Claim, entries: &[Expr]) -> String {
 /// The non-zero entries of printed − true in the paper's style (exmex text), each named by
 /// its target entry for a vector or matrix: `D44: 2; D45: -2`.
 pub fn difference_text(claim: &Claim, difference: &[Expr]) -> String {
-    let style = style();
+    difference_text_in(claim, difference, &style(), Registry::five_link())
+}
+
+/// [`difference_text`] in `style`, the entries named from `reg`.
+pub fn difference_text_in(
+    claim: &Claim,
+    difference: &[Expr],
+    style: &Style,
+    reg: &Registry,
+) -> String {
     if difference.len() == 1 {
-        return print::exmex(&print::layout(&difference[0], &style));
+        return print::exmex(&print::layout(&difference[0], style));
     }
-    entry_names(claim)
+    entry_names(claim, reg)
         .iter()
         .zip(difference)
         .filter(|(_, d)| !d.is_zero())
-        .map(|(n, d)| format!("{n}: {}", print::exmex(&print::layout(d, &style))))
+        .map(|(n, d)| format!("{n}: {}", print::exmex(&print::layout(d, style))))
         .collect::<Vec<_>>()
         .join("; ")
 }

@@ -1,11 +1,14 @@
 //! Expressions: scalar ones parsed by exmex, and a small matrix language on top of them.
 //!
 //! Scalar expressions use exmex's default float operators (`+ - * / ^`, `sin`, `cos`,
-//! `exp`, `sqrt`, ...); every variable must be a quantity of the [`Registry`]. The matrix
-//! language (claims with `form = "matrix"`) has operands that are families (`M`, `D`, `H`,
-//! `dG_dth`, `th`, `thd`, ...), scalar quantities, numbers, and the constants `I` (5×5
-//! identity), `Z` (5×5 zero), `Kp`, `Kv` (diagonal gain matrices); operators `+ - *`, unary
-//! `-`, `inv(...)`, parentheses and blocks `[A, B; C, D]`.
+//! `exp`, `sqrt`, ...); every variable must be a quantity of the [`Registry`] the claims are
+//! read against (the five-link's or a robot file's). The matrix language (claims with
+//! `form = "matrix"`) has operands that are families (`M`, `D`, `H`, `dG_dth`, `th`, `thd`,
+//! ...; a robot file's `q`, `dq`, `C`, ...), scalar quantities, numbers, named matrices of
+//! scalar expressions (`[[auxiliary]]` tables whose `expr` is an array, [`Literal`]), and the
+//! constants `I` (n×n identity), `Z` (n×n zero, n the number of coordinates), `Kp`, `Kv`
+//! (the five-link's diagonal gain matrices); operators `+ - *`, unary `-`, `inv(...)`,
+//! parentheses and blocks `[A, B; C, D]`.
 
 use std::collections::HashMap;
 
@@ -39,10 +42,14 @@ pub enum ExprError {
 }
 
 impl Expr {
-    /// Parses `text`; `aliases` maps a written symbol to the quantity it stands for.
-    pub fn parse(text: &str, aliases: &HashMap<String, String>) -> Result<Expr, ExprError> {
+    /// Parses `text` against the symbols of `reg`; `aliases` maps a written symbol to the
+    /// quantity it stands for.
+    pub fn parse(
+        text: &str,
+        aliases: &HashMap<String, String>,
+        reg: &Registry,
+    ) -> Result<Expr, ExprError> {
         let flat = FlatEx::<f64>::parse(text).map_err(|e| ExprError::Parse(e.to_string()))?;
-        let reg = Registry::get();
         let mut vars = Vec::new();
         for name in flat.var_names() {
             let resolved = aliases.get(name).map(String::as_str).unwrap_or(name);
@@ -63,13 +70,14 @@ impl Expr {
         match self.vars.iter().position(|&v| v == q) {
             None => Ok(None),
             Some(i) => {
+                let name = self.flat.var_names()[i].clone();
                 let flat = self
                     .flat
                     .clone()
                     .partial(i)
                     .map_err(|e| ExprError::Parse(e.to_string()))?;
                 Ok(Some(Expr {
-                    text: format!("d({})/d{}", self.text, Registry::get().name(q)),
+                    text: format!("d({})/d{name}", self.text),
                     flat,
                     vars: self.vars.clone(),
                 }))
@@ -102,6 +110,20 @@ impl Expr {
     }
 }
 
+/// A named matrix of scalar expressions: an `[[auxiliary]]` table whose `expr` is an array
+/// (a vector) or an array of arrays (a matrix), usable by name in matrix expressions.
+#[derive(Clone, Debug)]
+pub struct Literal {
+    /// Its name (the auxiliary's id).
+    pub name: String,
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// The entries, row-major.
+    pub entries: Vec<Expr>,
+}
+
 /// A node of a matrix expression.
 #[derive(Clone, Debug)]
 pub enum MatNode {
@@ -118,12 +140,14 @@ pub enum MatNode {
     },
     /// A number.
     Number(f64),
-    /// 5×5 identity.
-    Identity,
-    /// 5×5 zero.
-    Zero,
-    /// diag(kp1..kp5) or diag(kv1..kv5): offset of the gain vector.
-    Diag(usize),
+    /// A named matrix of scalar expressions.
+    Literal(Literal),
+    /// n×n identity.
+    Identity(usize),
+    /// n×n zero.
+    Zero(usize),
+    /// diag(kp1..kp5) or diag(kv1..kv5): offset of the gain vector and its length.
+    Diag(usize, usize),
     /// Unary minus.
     Neg(Box<MatNode>),
     /// Sum.
@@ -192,6 +216,8 @@ struct Parser<'a> {
     toks: Vec<Tok>,
     pos: usize,
     aliases: &'a HashMap<String, String>,
+    reg: &'a Registry,
+    literals: &'a [Literal],
 }
 
 impl Parser<'_> {
@@ -280,13 +306,23 @@ impl Parser<'_> {
                     return Ok(MatNode::Inv(Box::new(e)));
                 }
                 let n = self.aliases.get(&n).cloned().unwrap_or(n);
-                let reg = Registry::get();
+                let reg = self.reg;
+                let gains = |f: &str| reg.family(f).map(|f| MatNode::Diag(f.offset, f.len()));
                 match n.as_str() {
-                    "I" => return Ok(MatNode::Identity),
-                    "Z" => return Ok(MatNode::Zero),
-                    "Kp" => return Ok(MatNode::Diag(reg.family("kp").map_or(0, |f| f.offset))),
-                    "Kv" => return Ok(MatNode::Diag(reg.family("kv").map_or(0, |f| f.offset))),
+                    "I" => return Ok(MatNode::Identity(reg.dof())),
+                    "Z" => return Ok(MatNode::Zero(reg.dof())),
                     _ => {}
+                }
+                let gain = match n.as_str() {
+                    "Kp" => gains("kp"),
+                    "Kv" => gains("kv"),
+                    _ => None,
+                };
+                if let Some(g) = gain {
+                    return Ok(g);
+                }
+                if let Some(l) = self.literals.iter().find(|l| l.name == n) {
+                    return Ok(MatNode::Literal(l.clone()));
                 }
                 if let Some(f) = reg.family(&n) {
                     return Ok(MatNode::Family {
@@ -312,12 +348,20 @@ impl Parser<'_> {
 }
 
 impl MatExpr {
-    /// Parses a matrix expression.
-    pub fn parse(text: &str, aliases: &HashMap<String, String>) -> Result<MatExpr, ExprError> {
+    /// Parses a matrix expression over the families and quantities of `reg` and the named
+    /// matrices `literals`.
+    pub fn parse(
+        text: &str,
+        aliases: &HashMap<String, String>,
+        reg: &Registry,
+        literals: &[Literal],
+    ) -> Result<MatExpr, ExprError> {
         let mut p = Parser {
             toks: tokenize(text)?,
             pos: 0,
             aliases,
+            reg,
+            literals,
         };
         let root = p.expr()?;
         if p.pos != p.toks.len() {
@@ -339,7 +383,10 @@ impl MatExpr {
                 MatNode::Family {
                     rows, cols, offset, ..
                 } => out.extend(*offset..offset + rows * cols),
-                MatNode::Diag(o) => out.extend(*o..o + 5),
+                MatNode::Diag(o, n) => out.extend(*o..o + n),
+                MatNode::Literal(l) => {
+                    out.extend(l.entries.iter().flat_map(|e| e.symbols().iter().copied()));
+                }
                 MatNode::Neg(a) | MatNode::Inv(a) => walk(a, out),
                 MatNode::Add(a, b) | MatNode::Sub(a, b) | MatNode::Mul(a, b) => {
                     walk(a, out);
@@ -373,11 +420,20 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             rows, cols, offset, ..
         } => DMatrix::from_fn(*rows, *cols, |r, c| value(offset + r * cols + c)),
         MatNode::Number(v) => DMatrix::from_element(1, 1, *v),
-        MatNode::Identity => DMatrix::identity(5, 5),
-        MatNode::Zero => DMatrix::zeros(5, 5),
-        MatNode::Diag(o) => {
-            let mut m = DMatrix::zeros(5, 5);
-            for i in 0..5 {
+        MatNode::Literal(l) => {
+            let mut m = DMatrix::zeros(l.rows, l.cols);
+            for r in 0..l.rows {
+                for c in 0..l.cols {
+                    m[(r, c)] = l.entries[r * l.cols + c].eval_with(&mut *value);
+                }
+            }
+            m
+        }
+        MatNode::Identity(n) => DMatrix::identity(*n, *n),
+        MatNode::Zero(n) => DMatrix::zeros(*n, *n),
+        MatNode::Diag(o, n) => {
+            let mut m = DMatrix::zeros(*n, *n);
+            for i in 0..*n {
                 m[(i, i)] = value(o + i);
             }
             m
@@ -421,8 +477,9 @@ fn eval_node(n: &MatNode, value: &mut dyn FnMut(usize) -> f64) -> Result<DMatrix
             if x.nrows() != x.ncols() {
                 return Err(ExprError::Shape(format!("inv of {:?}", x.shape())));
             }
+            let n = x.nrows();
             x.try_inverse()
-                .unwrap_or_else(|| DMatrix::from_element(5, 5, f64::NAN))
+                .unwrap_or_else(|| DMatrix::from_element(n, n, f64::NAN))
         }
         MatNode::Block(rows) => {
             let mut blocks = Vec::new();
@@ -468,7 +525,7 @@ mod tests {
     #[test]
     fn scalar_expressions_resolve_symbols_and_aliases() {
         let reg = Registry::get();
-        let e = Expr::parse("m1*k1^2 + I1", &none()).expect("parses");
+        let e = Expr::parse("m1*k1^2 + I1", &none(), reg).expect("parses");
         let mut v = vec![0.0; reg.len()];
         for (n, x) in [("m1", 2.0), ("k1", 3.0), ("I1", 0.5)] {
             v[reg.quantity(n).expect("known")] = x;
@@ -476,16 +533,17 @@ mod tests {
         // 2·9 + 0.5, exact in binary floating point.
         assert!((e.eval(&v) - 18.5).abs() < 1e-15);
         assert_eq!(
-            Expr::parse("m7", &none()).err(),
+            Expr::parse("m7", &none(), reg).err(),
             Some(ExprError::UnknownSymbol("m7".into()))
         );
         let al: HashMap<String, String> = [("J".to_string(), "M11".to_string())].into();
-        assert!(Expr::parse("J + 1", &al).is_ok());
+        assert!(Expr::parse("J + 1", &al, reg).is_ok());
     }
 
     #[test]
     fn matrix_blocks_products_and_inverses() {
-        let e = MatExpr::parse("[Z, I; -inv(2*I)*I, Z]", &none()).expect("parses");
+        let e = MatExpr::parse("[Z, I; -inv(2*I)*I, Z]", &none(), Registry::get(), &[])
+            .expect("parses");
         let m = e.eval_with(&mut |_| 0.0).expect("evaluates");
         assert_eq!(m.shape(), (10, 10));
         for i in 0..5 {
@@ -494,15 +552,16 @@ mod tests {
             assert!((m[(5 + i, i)] + 0.5).abs() < 1e-15);
         }
         assert!(matches!(
-            MatExpr::parse("M*foot", &none()).map(|e| e.eval_with(&mut |_| 1.0)),
+            MatExpr::parse("M*foot", &none(), Registry::get(), &[])
+                .map(|e| e.eval_with(&mut |_| 1.0)),
             Ok(Err(ExprError::Shape(_)))
         ));
         assert!(matches!(
-            MatExpr::parse("M + ", &none()),
+            MatExpr::parse("M + ", &none(), Registry::get(), &[]),
             Err(ExprError::Parse(_))
         ));
         assert!(matches!(
-            MatExpr::parse("Q*M", &none()),
+            MatExpr::parse("Q*M", &none(), Registry::get(), &[]),
             Err(ExprError::UnknownSymbol(_))
         ));
     }

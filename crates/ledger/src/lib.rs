@@ -21,8 +21,10 @@ pub mod plausibility;
 pub mod registry;
 pub mod report;
 pub mod rng;
+pub mod robot;
 pub mod truth;
 pub mod typeset;
+mod verdict;
 
 use std::path::Path;
 
@@ -32,10 +34,11 @@ pub use report::{
     ClaimResult, ConsistencyResult, Erratum, LedgerReport, Method, PlausibilityResult,
     ReadingResidual,
 };
+pub use robot::RobotLedger;
 pub use truth::{ModelTruth, SamplingOptions};
 
-use check::judge;
 use eval::{Binder, Definitions, Printed};
+use registry::Registry;
 
 /// The loaded claims of one paper.
 #[derive(Clone, Debug)]
@@ -50,17 +53,35 @@ pub struct Ledger {
 /// [`ClaimError`]s (reported by [`Ledger::check`]); only unreadable files or invalid TOML
 /// are a [`LedgerError`].
 pub fn load(dir: impl AsRef<Path>) -> Result<Ledger, LedgerError> {
-    Ok(Ledger::from_loaded(data::load_dir(dir.as_ref())?))
+    Ok(Ledger::from_loaded(data::load_dir(
+        dir.as_ref(),
+        Registry::five_link(),
+    )?))
 }
 
 impl Ledger {
     /// Builds a ledger from one claims file's text (`file` names it in messages).
     pub fn from_str(text: &str, file: &str) -> Result<Ledger, LedgerError> {
-        Ok(Ledger::from_loaded(data::parse_str(text, Path::new(file))?))
+        Ok(Ledger::from_loaded(data::parse_str(
+            text,
+            Path::new(file),
+            Registry::five_link(),
+        )?))
     }
 
-    fn from_loaded(l: data::Loaded) -> Ledger {
-        let defs = Definitions::build(&l.claims);
+    fn from_loaded(mut l: data::Loaded) -> Ledger {
+        // Heel strike is a robot file's (`[walking]`); the five-link's truth has no such points.
+        let (ok, bad): (Vec<Claim>, Vec<Claim>) = std::mem::take(&mut l.claims)
+            .into_iter()
+            .partition(|c| c.at != At::HeelStrike);
+        l.claims = ok;
+        l.errors.extend(bad.into_iter().map(|c| ClaimError {
+            file: c.file.display().to_string(),
+            line: c.line,
+            id: c.id,
+            message: "at = \"heel_strike\" needs a robot file with a [walking] table".into(),
+        }));
+        let defs = Definitions::build(&l.claims, Registry::five_link());
         Ledger {
             claims: l.claims,
             auxiliary: l.auxiliary,
@@ -162,78 +183,21 @@ impl Ledger {
     /// Judges the claims against any truth source, and runs the consistency checks.
     pub fn check_with(&self, truth: &dyn TruthSource) -> LedgerReport {
         let readings = truth.readings();
-        let mut claims = Vec::with_capacity(self.claims.len());
-        for c in &self.claims {
-            let base = judge(c, &c.printed, &self.claims, &self.defs, truth, 0);
-            let mut tried = vec![ReadingResidual {
-                reading: String::new(),
-                residual: base.residual,
-                status: base.status,
-            }];
-            let mut holding = Vec::new();
-            if base.status == Status::Fails {
-                for (r, info) in readings.iter().enumerate().skip(1) {
-                    let j = judge(c, &c.printed, &self.claims, &self.defs, truth, r);
-                    if j.status == Status::Holds {
-                        holding.push(info);
-                    }
-                    tried.push(ReadingResidual {
-                        reading: info.label.clone(),
-                        residual: j.residual,
-                        status: j.status,
-                    });
-                }
-            }
-            let corrected = c
-                .corrected
-                .as_ref()
-                .map(|b| judge(c, b, &self.claims, &self.defs, truth, 0));
-            // The exact verdicts, where the claim is in the class (see `exact`).
-            let reading = truth.reading(0);
-            let model = reading.and_then(|r| exact::model(r.convention).map(|m| (m, r)));
-            let verdict = model.and_then(|(m, r)| exact::judge(c, &c.printed, m, &r).ok());
-            let corrected_exact = model
-                .zip(c.corrected.as_ref())
-                .and_then(|((m, r), b)| exact::judge(c, b, m, &r).ok().map(|v| v.status));
-            let failed = verdict.as_ref().filter(|v| v.status == Status::Fails);
-            let generated_entries = failed.map_or(Vec::new(), |v| exact::entries(&v.truth));
-            claims.push(ClaimResult {
-                id: c.id.clone(),
-                equation: c.equation.clone(),
-                status: verdict.as_ref().map_or(base.status, |v| v.status),
-                method: if verdict.is_some() {
-                    Method::Exact
-                } else {
-                    Method::Sampled
-                },
-                sampled_status: base.status,
-                difference: failed.map(|v| exact::difference_text(c, &v.difference)),
-                generated: failed.map(|v| exact::joined(c, &v.truth)),
-                generated_entries: generated_entries.clone(),
-                shape: c.target.shape,
-                printed_math: typeset::body(&c.printed, c.target.shape).ok(),
-                corrected_math: c
-                    .corrected
-                    .as_ref()
-                    .and_then(|b| typeset::body(b, c.target.shape).ok()),
-                generated_math: failed
-                    .and_then(|_| typeset::generated(&generated_entries, c.target.shape).ok()),
-                corrected_exact_status: corrected_exact,
-                residual: base.residual,
-                holds_under: check::minimal(&holding),
-                worst_point: base.worst,
-                printed: c.printed_text.clone(),
-                corrected: c.corrected_text.clone(),
-                corrected_status: corrected.as_ref().map(|j| j.status),
-                corrected_residual: corrected.as_ref().map(|j| j.residual),
-                target: c.target.name.clone(),
-                at: c.at,
-                points: base.points,
-                readings: tried,
-                note: c.note.clone(),
-                source: format!("{}:{}", c.file.display(), c.line),
-            });
-        }
+        let reg = Registry::five_link();
+        // The exact route: the paper's model in the base reading's convention, when the
+        // truth is the paper's model.
+        let reading = truth.reading(0);
+        let model = reading.and_then(|r| exact::model(r.convention).map(|m| (m, r)));
+        let five_link = model
+            .as_ref()
+            .map(|(model, reading)| exact::FiveLink { model, reading });
+        let claims = verdict::claim_results(
+            &self.claims,
+            &self.defs,
+            truth,
+            reg,
+            five_link.as_ref().map(|f| f as &dyn exact::ExactTruth),
+        );
         LedgerReport {
             claims,
             consistency: consistency::run(self),
@@ -293,10 +257,10 @@ impl Ledger {
                         c
                     })
                     .collect();
-                Definitions::build(&corrected)
+                Definitions::build(&corrected, Registry::five_link())
             }
         };
-        let tq = registry::Registry::get().quantity("t")?;
+        let tq = Registry::five_link().quantity("t")?;
         Some(move |t: f64| {
             let mut e = env.clone();
             e[tq] = t;

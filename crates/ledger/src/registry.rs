@@ -47,8 +47,9 @@ pub enum Kind {
     Derived,
 }
 
-/// The table of all quantities and families.
-#[derive(Debug)]
+/// The table of all quantities and families of one vocabulary: the five-link paper's
+/// ([`Registry::five_link`]) or a robot file's ([`crate::robot::vocabulary`]).
+#[derive(Clone, Debug)]
 pub struct Registry {
     names: Vec<String>,
     kinds: Vec<Kind>,
@@ -56,6 +57,12 @@ pub struct Registry {
     index: HashMap<String, usize>,
     families: Vec<Family>,
     family_index: HashMap<String, usize>,
+    /// The coordinates, in order (quantity indices).
+    coordinates: Vec<usize>,
+    /// Their velocities, in the same order.
+    velocities: Vec<usize>,
+    /// The family of ∂G_i/∂q_j (`dG_dth` for the five-link, `dG_dq` for a robot file).
+    gravity_jacobian: Option<String>,
 }
 
 fn vec_names(prefix: &str, suffix: &str, n: usize) -> Vec<String> {
@@ -73,15 +80,23 @@ fn mat_names(n: usize, m: usize, f: impl Fn(usize, usize) -> String) -> Vec<Stri
 }
 
 impl Registry {
-    fn build() -> Registry {
-        let mut r = Registry {
+    /// An empty registry (quantities are added with [`Registry::add`]).
+    pub(crate) fn empty() -> Registry {
+        Registry {
             names: Vec::new(),
             kinds: Vec::new(),
             family_of: Vec::new(),
             index: HashMap::new(),
             families: Vec::new(),
             family_index: HashMap::new(),
-        };
+            coordinates: Vec::new(),
+            velocities: Vec::new(),
+            gravity_jacobian: None,
+        }
+    }
+
+    fn build() -> Registry {
+        let mut r = Registry::empty();
         use Kind::{Derived, Input};
         // Inputs.
         r.add("mass", 5, 1, vec_names("m", "", 5), Input);
@@ -184,10 +199,36 @@ impl Registry {
         r.add("U_full", 5, 1, vec_names("U_full", "", 5), Derived);
         r.add("u_ct", 5, 1, vec_names("u_ct", "", 5), Derived);
         r.add("ddth_cl17", 5, 1, vec_names("ddth_cl17_", "", 5), Derived);
+        r.set_state("th", "dth", "dG_dth");
         r
     }
 
-    fn add(&mut self, family: &str, rows: usize, cols: usize, members: Vec<String>, kind: Kind) {
+    /// Declares the coordinate and velocity families and the family of ∂G/∂q (all added
+    /// before).
+    pub(crate) fn set_state(
+        &mut self,
+        coordinates: &str,
+        velocities: &str,
+        gravity_jacobian: &str,
+    ) {
+        let members = |r: &Registry, f: &str| {
+            r.family(f)
+                .map_or(Vec::new(), |f| (f.offset..f.offset + f.len()).collect())
+        };
+        self.coordinates = members(self, coordinates);
+        self.velocities = members(self, velocities);
+        self.gravity_jacobian = Some(gravity_jacobian.to_string());
+    }
+
+    /// Adds a family of quantities (members row-major). The caller makes every name unique.
+    pub(crate) fn add(
+        &mut self,
+        family: &str,
+        rows: usize,
+        cols: usize,
+        members: Vec<String>,
+        kind: Kind,
+    ) {
         debug_assert_eq!(members.len(), rows * cols);
         let fid = self.families.len();
         let offset = self.names.len();
@@ -206,10 +247,51 @@ impl Registry {
         });
     }
 
-    /// The one registry (built on first use).
-    pub fn get() -> &'static Registry {
+    /// The registry of the paper's five-link biped (built on first use): the vocabulary of
+    /// `derivations/arous-boubaker-2014`.
+    pub fn five_link() -> &'static Registry {
         static R: OnceLock<Registry> = OnceLock::new();
         R.get_or_init(Registry::build)
+    }
+
+    /// The five-link registry, [`Registry::five_link`] (the name its callers have used since
+    /// there was one registry).
+    pub fn get() -> &'static Registry {
+        Registry::five_link()
+    }
+
+    /// The registry of a robot file's symbols ([`crate::robot::vocabulary`] lists them).
+    pub fn for_robot(
+        spec: &model::spec::RobotSpec,
+    ) -> Result<Registry, crate::robot::VocabularyError> {
+        Ok(crate::robot::vocabulary::build(spec)?.registry)
+    }
+
+    /// Whether `name` is already a quantity or a family.
+    pub fn contains(&self, name: &str) -> bool {
+        self.index.contains_key(name) || self.family_index.contains_key(name)
+    }
+
+    /// The coordinates' quantities, in order (`th1`..`th5`; a robot file's, in file order).
+    pub fn coordinates(&self) -> &[usize] {
+        &self.coordinates
+    }
+
+    /// The velocities' quantities, in the coordinates' order.
+    pub fn velocities(&self) -> &[usize] {
+        &self.velocities
+    }
+
+    /// The number of coordinates: the size of the matrix language's `I` and `Z`.
+    pub fn dof(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// The families G (n × 1) and ∂G/∂q (n × n), when the registry has both.
+    pub fn gravity_families(&self) -> Option<(&Family, &Family)> {
+        let g = self.family("G")?;
+        let dg = self.family(self.gravity_jacobian.as_deref()?)?;
+        Some((g, dg))
     }
 
     /// Number of quantities.

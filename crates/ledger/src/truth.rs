@@ -409,6 +409,10 @@ impl TruthSource for ModelTruth {
         Reading::all().get(reading).copied()
     }
     fn tables(&self, reading: usize, at: At) -> &[TruthTable] {
+        // The five-link has no heel-strike points (its claims may not ask for them).
+        if at == At::HeelStrike {
+            return &[];
+        }
         let k = usize::from(at == At::ThetaEq);
         self.tables.get(reading).map_or(&[], |t| &t[k])
     }
@@ -422,6 +426,7 @@ impl TruthSource for ModelTruth {
         let (th, dth) = match at {
             At::Random => (p.theta, p.dtheta),
             At::ThetaEq => (gait::theta_eq(), Vector5::zeros()),
+            At::HeelStrike => return None,
         };
         robot
             .forward_dynamics(&th, &dth, &u)

@@ -1,0 +1,100 @@
+//! The verdict on every claim of a claims file: the sampled judgement under every reading
+//! ([`crate::check::judge`]), the exact one where the claim is in the exact class
+//! ([`crate::exact`]), the diagnosis by alternative readings, and the typeset formulas —
+//! gathered into [`ClaimResult`]s. Shared by the five-link [`crate::Ledger`] and
+//! [`crate::RobotLedger`].
+
+use crate::check::{self, Status, TruthSource, judge};
+use crate::data::Claim;
+use crate::eval::Definitions;
+use crate::exact::{self, ExactTruth};
+use crate::registry::Registry;
+use crate::report::{ClaimResult, Method, ReadingResidual};
+use crate::typeset;
+
+/// Judges every claim against `truth` (sampled) and, where `exact` is given and the claim is
+/// in the exact class, exactly; `reg` is the registry the claims were read against.
+pub(crate) fn claim_results(
+    claims: &[Claim],
+    defs: &Definitions,
+    truth: &dyn TruthSource,
+    reg: &Registry,
+    exact: Option<&dyn ExactTruth>,
+) -> Vec<ClaimResult> {
+    let readings = truth.readings();
+    let style = exact.map(ExactTruth::style);
+    let mut out = Vec::with_capacity(claims.len());
+    for c in claims {
+        let base = judge(c, &c.printed, claims, defs, truth, 0, reg);
+        let mut tried = vec![ReadingResidual {
+            reading: String::new(),
+            residual: base.residual,
+            status: base.status,
+        }];
+        let mut holding = Vec::new();
+        if base.status == Status::Fails {
+            for (r, info) in readings.iter().enumerate().skip(1) {
+                let j = judge(c, &c.printed, claims, defs, truth, r, reg);
+                if j.status == Status::Holds {
+                    holding.push(info);
+                }
+                tried.push(ReadingResidual {
+                    reading: info.label.clone(),
+                    residual: j.residual,
+                    status: j.status,
+                });
+            }
+        }
+        let corrected = c
+            .corrected
+            .as_ref()
+            .map(|b| judge(c, b, claims, defs, truth, 0, reg));
+        // The exact verdicts, where the claim is in the class (see `exact`).
+        let verdict = exact.and_then(|x| exact::judge_with(c, &c.printed, x).ok());
+        let corrected_exact = exact
+            .zip(c.corrected.as_ref())
+            .and_then(|(x, b)| exact::judge_with(c, b, x).ok().map(|v| v.status));
+        let failed = verdict
+            .as_ref()
+            .filter(|v| v.status == Status::Fails)
+            .zip(style.as_ref());
+        let generated_entries = failed.map_or(Vec::new(), |(v, s)| exact::entries_in(&v.truth, s));
+        out.push(ClaimResult {
+            id: c.id.clone(),
+            equation: c.equation.clone(),
+            status: verdict.as_ref().map_or(base.status, |v| v.status),
+            method: if verdict.is_some() {
+                Method::Exact
+            } else {
+                Method::Sampled
+            },
+            sampled_status: base.status,
+            difference: failed.map(|(v, s)| exact::difference_text_in(c, &v.difference, s, reg)),
+            generated: failed.map(|(v, s)| exact::joined_in(c, &v.truth, s)),
+            generated_entries: generated_entries.clone(),
+            shape: c.target.shape,
+            printed_math: typeset::body(&c.printed, c.target.shape).ok(),
+            corrected_math: c
+                .corrected
+                .as_ref()
+                .and_then(|b| typeset::body(b, c.target.shape).ok()),
+            generated_math: failed
+                .and_then(|_| typeset::generated(&generated_entries, c.target.shape).ok()),
+            corrected_exact_status: corrected_exact,
+            residual: base.residual,
+            holds_under: check::minimal(&holding),
+            worst_point: base.worst,
+            printed: c.printed_text.clone(),
+            corrected: c.corrected_text.clone(),
+            corrected_status: corrected.as_ref().map(|j| j.status),
+            corrected_residual: corrected.as_ref().map(|j| j.residual),
+            target: c.target.name.clone(),
+            at: c.at,
+            points: base.points,
+            readings: tried,
+            note: c.note.clone(),
+            source: format!("{}:{}", c.file.display(), c.line),
+        });
+    }
+    out
+}
