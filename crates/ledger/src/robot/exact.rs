@@ -39,7 +39,7 @@ pub fn mass_symbols(spec: &RobotSpec) -> Vec<Symbol> {
         .map(|l| &l.mass.expr)
         .chain(spec.point_masses.iter().map(|m| &m.mass.expr));
     for e in written {
-        if spec.parameters.iter().any(|p| &p.name == e.trim()) {
+        if spec.parameters.iter().any(|p| p.name == e.trim()) {
             let s = Symbol::new(e.trim());
             if !out.contains(&s) {
                 out.push(s);

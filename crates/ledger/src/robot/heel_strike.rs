@@ -55,7 +55,7 @@ pub fn configuration(spec: &RobotSpec, model: &Model, rng: &mut Rng) -> Option<V
             let j = model.jacobian(site, &q).ok()?;
             let grad = DVector::from_fn(n, |k, _| j[(0, k)] * s + j[(1, k)] * c);
             let g2 = grad.norm_squared();
-            if !(g2 > 0.0) {
+            if g2.is_nan() || g2 <= 0.0 {
                 break;
             }
             q -= grad * (height / g2);

@@ -109,7 +109,7 @@ pub fn perturbed(spec: &RobotSpec, rng: &mut Rng) -> Result<RobotSpec, SampleErr
         .iter()
         .map(|p| {
             let u = rng.uniform(-1.0, 1.0);
-            is_plain_number(&p.quantity).then(|| p.quantity.value * (1.0 + 0.2 * u))
+            is_plain_number(&p.quantity).then_some(p.quantity.value * (1.0 + 0.2 * u))
         })
         .collect();
     with_numbers(spec, &numbers)
