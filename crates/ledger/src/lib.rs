@@ -2,6 +2,7 @@
 //!
 //! # Modules
 //!
+//! * [`paper`] reads `derivations/<paper>/paper.toml` (title, checker, robot file).
 //! * [`load`] reads `derivations/<paper>/*.toml` ([`data`] documents the schema).
 //! * [`Ledger::check`] judges every claim for a [`gait::Case`] ([`check`] defines residual
 //!   and tolerance; [`eval`] states the binding rule; [`truth`] computes the truth).
@@ -17,6 +18,7 @@ pub mod data;
 pub mod eval;
 pub mod exact;
 pub mod expr;
+pub mod paper;
 pub mod plausibility;
 pub mod registry;
 pub mod report;
