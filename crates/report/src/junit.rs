@@ -1,7 +1,8 @@
 //! `fivelink verify --junit FILE`: the run as JUnit XML, for CI systems that show test results
 //! (GitHub, GitLab, Jenkins), written with `quick-junit` (nextest's JUnit writer).
 //!
-//! Two test suites:
+//! Two test suites per paper ([`render`] for one; [`render_papers`] names them
+//! `<paper>/own-checks` and `<paper>/claims`):
 //! * `own-checks`: one test case per own check of the tool; a failing check is a `<failure>`
 //!   with its value and limit, so CI turns red when the tool itself is wrong.
 //! * `claims`: one test case per printed claim of the paper. A claim that fails is a finding
@@ -18,9 +19,30 @@ use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 
 use crate::summary::{CheckStatus, Summary};
 
-/// The JUnit XML of a verify run named `name` (the paper's folder name).
+/// The JUnit XML of a verify run of one paper named `name` (the paper's folder name).
 pub fn render(name: &str, summary: &Summary) -> Result<String, quick_junit::SerializeError> {
-    let mut checks = TestSuite::new("own-checks");
+    let mut report = Report::new(format!("fivelink verify {name}"));
+    let (checks, claims) = suites("", summary);
+    report.add_test_suite(checks);
+    report.add_test_suite(claims);
+    report.to_string()
+}
+
+/// The JUnit XML of a verify run of several papers: two suites per paper,
+/// `<paper>/own-checks` and `<paper>/claims`, in the order given.
+pub fn render_papers(papers: &[(String, &Summary)]) -> Result<String, quick_junit::SerializeError> {
+    let mut report = Report::new("fivelink verify");
+    for (name, summary) in papers {
+        let (checks, claims) = suites(&format!("{name}/"), summary);
+        report.add_test_suite(checks);
+        report.add_test_suite(claims);
+    }
+    report.to_string()
+}
+
+/// The two suites of one summary, their names prefixed by `prefix`.
+fn suites(prefix: &str, summary: &Summary) -> (TestSuite, TestSuite) {
+    let mut checks = TestSuite::new(format!("{prefix}own-checks"));
     for c in &summary.checks {
         let status = match c.status {
             CheckStatus::Pass => TestCaseStatus::success(),
@@ -37,7 +59,7 @@ pub fn render(name: &str, summary: &Summary) -> Result<String, quick_junit::Seri
         case.set_classname("own-checks");
         checks.add_test_case(case);
     }
-    let mut claims = TestSuite::new("claims");
+    let mut claims = TestSuite::new(format!("{prefix}claims"));
     for c in &summary.claims {
         let status = if c.status == "holds" {
             TestCaseStatus::success()
@@ -67,10 +89,7 @@ pub fn render(name: &str, summary: &Summary) -> Result<String, quick_junit::Seri
         case.set_classname(format!("claims.eq{}", c.equation));
         claims.add_test_case(case);
     }
-    let mut report = Report::new(format!("fivelink verify {name}"));
-    report.add_test_suite(checks);
-    report.add_test_suite(claims);
-    report.to_string()
+    (checks, claims)
 }
 
 #[cfg(test)]
@@ -118,5 +137,9 @@ mod tests {
         assert_eq!(xml.matches("<skipped ").count(), 1);
         assert!(xml.contains("printed − true = m4 l1"), "{xml}");
         assert!(!xml.contains("timestamp"), "{xml}");
+        let two = render_papers(&[("a".into(), &summary), ("b".into(), &summary)]).unwrap();
+        assert_eq!(two.matches("<testsuite ").count(), 4);
+        assert!(two.contains("name=\"b/claims\""), "{two}");
+        assert_eq!(two.matches("<failure").count(), 2);
     }
 }

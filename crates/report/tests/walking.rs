@@ -1,6 +1,7 @@
-//! The report's walking section: the paper's gait through the impact and the compass gait —
-//! own checks, agreement of the robot-file route with the case's robot, determinism of the
-//! figures, verdicts that follow from the numbers.
+//! The reports' walking sections: the paper's gait through the impact (own checks, agreement
+//! of the robot-file route with the case's robot, verdicts that follow from the numbers) and
+//! the compass gait's periodic gait of derivations/goswami-1998 (the published fixed point,
+//! determinism of the figures).
 
 use std::path::PathBuf;
 
@@ -19,11 +20,7 @@ fn robot_file(name: &str) -> model::spec::RobotSpec {
 fn every_walking_check_passes_on_the_default_case() {
     let w = walking::compute(&gait::Case::default());
     let checks = w.checks();
-    assert_eq!(
-        checks.len(),
-        11,
-        "4 per convention and 3 for the compass gait"
-    );
+    assert_eq!(checks.len(), 8, "4 per convention");
     for c in &checks {
         assert_eq!(
             c.status,
@@ -91,22 +88,28 @@ fn verdicts_follow_from_the_numbers() {
 
 #[test]
 fn the_compass_gait_is_the_published_one_and_its_figures_are_deterministic() {
-    let a = walking::compute(&gait::Case::default());
-    let b = walking::compute(&gait::Case::default());
-    let g = a.compass.as_ref().unwrap();
-    assert!(g.stable);
-    assert_eq!(g.multipliers.len(), 4);
-    // Half a unit of the published 4th digit.
-    assert!(g.published_difference <= 0.5e-4 + 1e-9);
-    let fa: Vec<_> = a.figures().into_iter().map(|f| f.unwrap()).collect();
-    let fb: Vec<_> = b.figures().into_iter().map(|f| f.unwrap()).collect();
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../derivations/goswami-1998");
+    let paper = ledger::paper::load(&dir).expect("paper.toml");
+    let reference = paper.cycle.expect("[cycle]");
+    let spec = robot_file("compass-gait.toml");
+    let a = walking::cycle::robot_cycle(&spec, &reference).unwrap();
+    let b = walking::cycle::robot_cycle(&spec, &reference).unwrap();
+    assert!(a.stable);
+    assert_eq!(a.multipliers.len(), 4);
+    // Half a unit of the published 4th decimal, and the map solved to 1e-10.
+    assert!(a.published_difference <= 0.5e-4 + 1e-9, "{}", a.published_difference);
+    assert!(a.residual <= 1e-10);
+    for c in a.checks() {
+        assert_eq!(c.status, report::summary::CheckStatus::Pass, "{}", c.id);
+    }
+    let fa: Vec<_> = a.figures(&spec).into_iter().map(|f| f.unwrap()).collect();
+    let fb: Vec<_> = b.figures(&spec).into_iter().map(|f| f.unwrap()).collect();
     assert_eq!(fa.len(), 3);
     for (x, y) in fa.iter().zip(&fb) {
         assert_eq!(x.svg, y.svg, "{} differs between runs", x.file_name);
         usvg::Tree::from_str(&x.svg, &usvg::Options::default())
             .unwrap_or_else(|e| panic!("{}: {e}", x.file_name));
     }
-    let section = a.section();
-    assert_eq!(section.tables.len(), 4);
-    assert!(section.paragraphs.iter().any(|p| p.contains("stable")));
+    assert!(a.paragraph().contains("stable"));
+    assert_eq!(a.table().rows.len(), 4 + 3 + 4 + 1);
 }

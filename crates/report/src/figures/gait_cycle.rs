@@ -1,4 +1,5 @@
-//! The walking figures of a robot with a `[walking]` table (the compass gait): a passive walk
+//! The walking figures of a robot with a `[walking]` table (in the report of a derivation with a
+//! periodic gait, such as the compass gait's): a passive walk
 //! of several steps as stick figures on the slope, its limit cycle in the (θ, θ̇) plane with
 //! the impact jumps, and its Floquet multipliers against the unit circle.
 
@@ -38,9 +39,10 @@ pub struct PassiveWalkInput {
     pub period: f64,
 }
 
-const WALK_FIG: &str = "fig9_passive_walk.svg";
-const CYCLE_FIG: &str = "fig10_limit_cycle.svg";
-const FLOQUET_FIG: &str = "fig11_floquet_multipliers.svg";
+// The walking figures are the only figures of a robot derivation's report: numbered 1–3 there.
+const WALK_FIG: &str = "fig1_passive_walk.svg";
+const CYCLE_FIG: &str = "fig2_limit_cycle.svg";
+const FLOQUET_FIG: &str = "fig3_floquet_multipliers.svg";
 
 fn step_colour(k: usize) -> RGBColor {
     // Alternate the two legs' colours step by step: the leg that stands in step k swings in
@@ -146,7 +148,7 @@ pub fn passive_walk(input: &PassiveWalkInput) -> Result<Figure, FigureError> {
     );
     Ok(Figure {
         file_name: WALK_FIG.to_string(),
-        title: "Passive walk of the compass gait on its slope".to_string(),
+        title: format!("Passive walk of the {} on its slope", input.robot),
         caption,
         svg,
     })
@@ -166,10 +168,12 @@ pub struct CyclePath {
 /// Input of [`limit_cycle`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct LimitCycleInput {
+    /// The robot's name, for the title.
+    pub robot: String,
     /// The paths of the single-support phase, one per coordinate.
     pub paths: Vec<CyclePath>,
-    /// The impact jumps, ((θ⁻, θ̇⁻), (θ⁺, θ̇⁺)): a leg's state before the impact and the state
-    /// of the coordinate it becomes after the swap.
+    /// The impact jumps, ((θ⁻, θ̇⁻), (θ⁺, θ̇⁺)): a coordinate's state at heel strike and its
+    /// state after the impact and the swap, where the next step begins.
     pub jumps: Vec<((f64, f64), (f64, f64))>,
 }
 
@@ -234,12 +238,12 @@ pub fn limit_cycle(input: &LimitCycleInput) -> Result<Figure, FigureError> {
         draw_legend(area, strip, &legend)
     })?;
     let caption = format!(
-        "Limit cycle of the periodic gait in the (θ, θ̇) plane over one step: each coordinate's path in single support (solid) and the {} impact jumps (dashed: a leg's state at heel strike to the state of the coordinate it becomes after the swap); a closed loop means the gait repeats.",
+        "Limit cycle of the periodic gait in the (θ, θ̇) plane over one step: each coordinate's path in single support (solid) and the {} impact jumps (dashed: a coordinate's state at heel strike to its state after the impact and the swap of legs, where the step began); a closed loop means the gait repeats.",
         input.jumps.len()
     );
     Ok(Figure {
         file_name: CYCLE_FIG.to_string(),
-        title: "Limit cycle of the compass gait with its impact jumps".to_string(),
+        title: format!("Limit cycle of the {} with its impact jumps", input.robot),
         caption,
         svg,
     })
@@ -248,6 +252,8 @@ pub fn limit_cycle(input: &LimitCycleInput) -> Result<Figure, FigureError> {
 /// Input of [`floquet`]: the multipliers (re, im).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FloquetInput {
+    /// The robot's name, for the title.
+    pub robot: String,
     /// Eigenvalues of the step-to-step map's Jacobian at the fixed point.
     pub multipliers: Vec<(f64, f64)>,
 }
@@ -314,7 +320,7 @@ pub fn floquet(input: &FloquetInput) -> Result<Figure, FigureError> {
     );
     Ok(Figure {
         file_name: FLOQUET_FIG.to_string(),
-        title: "Floquet multipliers of the compass gait".to_string(),
+        title: format!("Floquet multipliers of the {}", input.robot),
         caption,
         svg,
     })

@@ -1,28 +1,22 @@
-//! The report's walking section: the paper's gait through the impact ([`paper`]) and the
-//! walking layer on the shipped compass gait ([`compass`]) — their `summary.json` section
-//! (`walking`), own checks (`walking.*`), figures and the report's "Walking" section.
+//! The reports' walking sections: in the five-link paper's report, its gait through the
+//! impact ([`paper`]: `summary.json` section `walking`, own checks `walking.paper_*`, the
+//! report's "Walking" section); in the report of a robot derivation with a published periodic
+//! gait, that gait reproduced ([`cycle`]: fixed point, Floquet multipliers, walking figures).
 
-pub mod compass;
+pub mod cycle;
 pub mod paper;
 
 use model::Convention;
 use serde_json::{Value, json};
-use walk::Dynamics as _;
 
 use crate::document::{Cell, Emphasis, Section, Table, number};
-use crate::figures::{self, Figure, FigureError};
 use crate::pipeline::own_checks::row;
 use crate::summary::CheckRow;
 
-/// The shipped compass gait, compiled in so that the report does not depend on where it runs.
-const COMPASS_FILE: &str = include_str!("../../../../robots/compass-gait.toml");
-
-/// Everything the walking section shows.
+/// Everything the five-link paper's walking section shows.
 pub struct Walking {
     /// The paper's gait through the impact, one per convention (or why it failed).
     pub paper: Vec<(Convention, Result<paper::ThroughImpact, String>)>,
-    /// The compass gait (or why it failed).
-    pub compass: Result<compass::CompassGait, String>,
 }
 
 /// Computes the walking section for `case`.
@@ -31,10 +25,7 @@ pub fn compute(case: &gait::Case) -> Walking {
         .iter()
         .map(|&c| (c, paper::through_impact(case, c).map_err(|e| e.to_string())))
         .collect();
-    let compass = model::robot_file::parse_str(COMPASS_FILE)
-        .map_err(|e| e.to_string())
-        .and_then(|spec| compass::compass_gait(&spec).map_err(|e| e.to_string()));
-    Walking { paper, compass }
+    Walking { paper }
 }
 
 impl Walking {
@@ -48,16 +39,12 @@ impl Walking {
             };
             paper.insert(c.as_str().to_string(), v);
         }
-        let compass = match &self.compass {
-            Ok(g) => serde_json::to_value(g).unwrap_or(Value::Null),
-            Err(e) => json!({ "error": e }),
-        };
-        json!({ "paper_gait": paper, "compass_gait": compass })
+        json!({ "paper_gait": paper })
     }
 
     /// The own checks: the impact's at the paper's tf (angular momentum, constraint,
-    /// energy), the ground reaction by two methods, and the compass gait against its
-    /// published fixed point. A part that could not be computed is a failing check.
+    /// energy) and the ground reaction by two methods. A part that could not be computed is a
+    /// failing check.
     pub fn checks(&self) -> Vec<CheckRow> {
         let mut out = Vec::new();
         for (c, r) in &self.paper {
@@ -84,38 +71,7 @@ impl Walking {
                 Err(_) => out.push(row(id("computed"), f64::NAN, 0.0)),
             }
         }
-        match &self.compass {
-            Ok(g) => {
-                // Published to 4 decimals: half a unit of the last digit.
-                out.push(row(
-                    "walking.compass_gait.published_fixed_point",
-                    g.published_difference,
-                    0.5e-4 + 1e-9,
-                ));
-                out.push(row("walking.compass_gait.map_residual", g.residual, 1e-10));
-                out.push(row(
-                    "walking.compass_gait.impact_momentum",
-                    g.momentum_error,
-                    1e-12,
-                ));
-            }
-            Err(_) => out.push(row("walking.compass_gait.computed", f64::NAN, 0.0)),
-        }
         out
-    }
-
-    /// The walking figures (compass gait): passive walk, limit cycle, Floquet multipliers.
-    pub fn figures(&self) -> Vec<Result<Figure, FigureError>> {
-        let Ok(g) = &self.compass else {
-            return Vec::new();
-        };
-        vec![
-            figures::passive_walk(&walk_input(g)),
-            figures::limit_cycle(&cycle_input(g)),
-            figures::floquet(&figures::FloquetInput {
-                multipliers: g.multipliers.iter().map(|z| (z[0], z[1])).collect(),
-            }),
-        ]
     }
 
     /// The report's "Walking" section.
@@ -129,26 +85,11 @@ impl Walking {
                 Err(e) => format!("convention {}: not computed: {e}", c.as_str()),
             });
         }
-        match &self.compass {
-            Ok(g) => paragraphs.push(format!(
-                "The walking layer on the shipped compass gait (robots/compass-gait.toml, Goswami's parameters, 3° slope): from a guess 10 % away from the published post-impact state (Spong, Holm & Lee 2007) Newton's method finds the periodic gait in {} iterations, |P(x) − x| = {}, within {} of the published 4 digits; period {} s, largest Floquet multiplier |λ| = {}: {}.",
-                g.iterations,
-                number(g.residual),
-                number(g.published_difference),
-                number(g.period),
-                number(g.multiplier_moduli.first().copied().unwrap_or(f64::NAN)),
-                if g.stable { "stable" } else { "unstable" }
-            )),
-            Err(e) => paragraphs.push(format!("Compass gait: not computed: {e}")),
-        }
         let mut tables = vec![self.impact_table()];
         for (c, r) in &self.paper {
             if let Ok(t) = r {
                 tables.push(state_table(*c, t));
             }
-        }
-        if let Ok(g) = &self.compass {
-            tables.push(compass_table(g));
         }
         Section {
             id: "walking",
@@ -301,140 +242,5 @@ fn state_table(c: Convention, t: &paper::ThroughImpact) -> Table {
                 ]
             })
             .collect(),
-    }
-}
-
-fn compass_table(g: &compass::CompassGait) -> Table {
-    let names = ["θs", "θns", "θ̇s", "θ̇ns"];
-    let mut rows: Vec<Vec<Cell>> = g
-        .fixed_point
-        .iter()
-        .zip(compass::PUBLISHED)
-        .zip(names)
-        .map(|((x, p), name)| vec![Cell::Text(format!("post-impact {name}")), num(*x), num(p)])
-        .collect();
-    rows.push(vec![
-        Cell::Text("period (s)".into()),
-        num(g.period),
-        Cell::Number("—".into()),
-    ]);
-    rows.push(vec![
-        Cell::Text("step length (m)".into()),
-        num(g.step_length),
-        Cell::Number("—".into()),
-    ]);
-    rows.push(vec![
-        Cell::Text("energy lost per step (J)".into()),
-        num(g.energy_lost),
-        Cell::Number("—".into()),
-    ]);
-    for (k, (z, r)) in g.multipliers.iter().zip(&g.multiplier_moduli).enumerate() {
-        rows.push(vec![
-            Cell::Text(format!("multiplier λ{} (re, im; |λ|)", k + 1)),
-            Cell::Number(format!(
-                "{}, {}; {}",
-                number(z[0]),
-                number(z[1]),
-                number(*r)
-            )),
-            Cell::Number("—".into()),
-        ]);
-    }
-    rows.push(vec![
-        Cell::Text("verdict".into()),
-        Cell::Verdict {
-            word: if g.stable { "stable" } else { "unstable" }.into(),
-            ok: g.stable,
-            emphasis: Emphasis::Always,
-        },
-        Cell::Number("—".into()),
-    ]);
-    Table {
-        id: "walking-compass",
-        heading: "The compass gait's periodic passive gait",
-        empty: "",
-        header: &["quantity", "computed", "published (Spong, Holm & Lee 2007)"],
-        rows,
-    }
-}
-
-/// The stick figures of the compass gait's walk: four postures per step, world coordinates
-/// (each step's stance foot where the previous step struck).
-fn walk_input(g: &compass::CompassGait) -> figures::PassiveWalkInput {
-    let spec = model::robot_file::parse_str(COMPASS_FILE).ok();
-    let dynamics = spec.as_ref().and_then(|s| walk::RobotDynamics::new(s).ok());
-    let hip_index = spec.as_ref().and_then(|s| s.point_index("hip"));
-    let mut steps = Vec::new();
-    let mut strikes = Vec::new();
-    let mut origin = [0.0, 0.0];
-    if let (Some(d), Some(hip)) = (dynamics, hip_index) {
-        let n = d.dof();
-        for traj in &g.trajectories {
-            let Some(t_end) = traj.last().map(|(t, _)| *t) else {
-                continue;
-            };
-            let mut poses = Vec::new();
-            let per_step = 4;
-            for k in 0..per_step {
-                // The sample nearest to k/per_step of the step.
-                let target = t_end * k as f64 / per_step as f64;
-                let Some((_, x)) = traj
-                    .iter()
-                    .min_by(|a, b| (a.0 - target).abs().total_cmp(&(b.0 - target).abs()))
-                else {
-                    continue;
-                };
-                let q = &x[..n];
-                let h = d
-                    .fixed()
-                    .position(
-                        model::tree::Site::Point(hip),
-                        &nalgebra::DVector::from_column_slice(q),
-                    )
-                    .map_or([f64::NAN; 2], |p| [p.x, p.y]);
-                let f = d.swing_point(q);
-                let w = |p: [f64; 2]| [origin[0] + p[0], origin[1] + p[1]];
-                poses.push(figures::StickPose {
-                    limbs: vec![vec![w([0.0, 0.0]), w(h)], vec![w(h), w(f)]],
-                });
-            }
-            if let Some((_, pre)) = traj.last() {
-                let f = d.swing_point(&pre[..n]);
-                origin = [origin[0] + f[0], origin[1] + f[1]];
-                strikes.push(origin);
-            }
-            steps.push(poses);
-        }
-    }
-    figures::PassiveWalkInput {
-        robot: "compass gait".into(),
-        slope: g.slope,
-        steps,
-        strikes,
-        step_length: g.step_length,
-        period: g.period,
-    }
-}
-
-/// The limit cycle: both coordinates over the first step, and the two impact jumps (the
-/// stance leg's state at heel strike becomes the swing leg's after the swap, and back).
-fn cycle_input(g: &compass::CompassGait) -> figures::LimitCycleInput {
-    let Some(traj) = g.trajectories.first() else {
-        return figures::LimitCycleInput::default();
-    };
-    let path = |i: usize, label: &str| figures::CyclePath {
-        label: label.to_string(),
-        theta: traj.iter().map(|(_, x)| x[i]).collect(),
-        dtheta: traj.iter().map(|(_, x)| x[2 + i]).collect(),
-    };
-    let mut jumps = Vec::new();
-    if let (Some((_, pre)), Some(post)) = (traj.last(), g.posts.first()) {
-        // Stance leg at strike → swing-leg coordinate after the swap, and the other way.
-        jumps.push(((pre[0], pre[2]), (post[1], post[3])));
-        jumps.push(((pre[1], pre[3]), (post[0], post[2])));
-    }
-    figures::LimitCycleInput {
-        paths: vec![path(0, "θs (stance leg)"), path(1, "θns (swing leg)")],
-        jumps,
     }
 }
