@@ -76,12 +76,14 @@ pub fn gait_error(e: gait::GaitError) -> CliError {
     }
 }
 
-/// Map a pipeline error: unreadable claims and an invalid robot are input errors (2), gait
-/// errors as [`gait_error`].
+/// Map a pipeline error: unreadable claims, an unusable paper.toml or robot file and an
+/// invalid robot are input errors (2), gait errors as [`gait_error`].
 pub fn pipeline_error(e: report::pipeline::Error) -> CliError {
     use report::pipeline::Error as P;
     match e {
         P::Claims(e) => CliError::Input(one_line(&e.to_string())),
+        P::Paper(e) => CliError::Input(one_line(&e.to_string())),
+        P::RobotFile(e) => CliError::Input(one_line(&e.to_string())),
         P::Robot(e) => CliError::Input(e.to_string()),
         P::Gait(e) => gait_error(e),
     }

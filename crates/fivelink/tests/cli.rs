@@ -291,7 +291,7 @@ fn verify_writes_a_deterministic_summary_and_well_formed_figures() {
             "stderr: {}",
             String::from_utf8_lossy(&o.stderr)
         );
-        std::fs::read(dir.join(out).join("summary.json")).unwrap()
+        std::fs::read(dir.join(out).join("arous-boubaker-2014/summary.json")).unwrap()
     };
     let a = run("a");
     let b = run("b");
@@ -311,7 +311,7 @@ fn verify_writes_a_deterministic_summary_and_well_formed_figures() {
         }
     }
     let mut svgs = 0;
-    for entry in std::fs::read_dir(dir.join("a")).unwrap() {
+    for entry in std::fs::read_dir(dir.join("a/arous-boubaker-2014")).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "svg") {
             let text = std::fs::read_to_string(&path).unwrap();
@@ -349,7 +349,8 @@ fn verify_writes_junit_with_claims_as_findings() {
     let xml = run("a.xml");
     assert_eq!(xml, run("b.xml"), "two runs must give the same bytes");
     let v: Value =
-        serde_json::from_slice(&std::fs::read(dir.join("r/summary.json")).unwrap()).unwrap();
+        serde_json::from_slice(&std::fs::read(dir.join("r/arous-boubaker-2014/summary.json")).unwrap())
+            .unwrap();
     let claims = v["claims"].as_array().unwrap();
     let checks = v["checks"].as_array().unwrap();
     let failing = claims.iter().filter(|c| c["status"] == "fails").count();
@@ -417,11 +418,11 @@ fn check_passes_on_the_blessed_baseline_and_fails_on_a_perturbed_one() {
         "{}",
         String::from_utf8_lossy(&bless.stderr)
     );
-    let baseline = dir.join("r/baseline.json");
+    let baseline = dir.join("r/arous-boubaker-2014/baseline.json");
     let blessed = std::fs::read_to_string(&baseline).unwrap();
     assert_eq!(
         blessed,
-        std::fs::read_to_string(dir.join("r/summary.json")).unwrap()
+        std::fs::read_to_string(dir.join("r/arous-boubaker-2014/summary.json")).unwrap()
     );
     let pass = fivelink(
         &["verify", "--out", "r", "--derivations", d, "--check"],
