@@ -348,9 +348,10 @@ fn verify_writes_junit_with_claims_as_findings() {
     };
     let xml = run("a.xml");
     assert_eq!(xml, run("b.xml"), "two runs must give the same bytes");
-    let v: Value =
-        serde_json::from_slice(&std::fs::read(dir.join("r/arous-boubaker-2014/summary.json")).unwrap())
-            .unwrap();
+    let v: Value = serde_json::from_slice(
+        &std::fs::read(dir.join("r/arous-boubaker-2014/summary.json")).unwrap(),
+    )
+    .unwrap();
     let claims = v["claims"].as_array().unwrap();
     let checks = v["checks"].as_array().unwrap();
     let failing = claims.iter().filter(|c| c["status"] == "fails").count();

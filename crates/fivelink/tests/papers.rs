@@ -47,8 +47,14 @@ fn verify_checks_every_paper_and_writes_an_index() {
         }
     }
     let index = std::fs::read_to_string(dir.join("r/index.html")).unwrap();
-    assert!(index.contains("href=\"arous-boubaker-2014/index.html\""), "{index}");
-    assert!(index.contains("href=\"goswami-1998/index.html\""), "{index}");
+    assert!(
+        index.contains("href=\"arous-boubaker-2014/index.html\""),
+        "{index}"
+    );
+    assert!(
+        index.contains("href=\"goswami-1998/index.html\""),
+        "{index}"
+    );
     let md = std::fs::read_to_string(dir.join("r/README.md")).unwrap();
     assert!(md.contains("Goswami, Thuilot & Espiau (1998)"), "{md}");
 
@@ -183,7 +189,13 @@ fn a_bad_paper_file_names_its_key() {
     ] {
         std::fs::write(paper.join("paper.toml"), text).unwrap();
         let o = fivelink(
-            &["verify", "--out", "r", "--derivations", paper.to_str().unwrap()],
+            &[
+                "verify",
+                "--out",
+                "r",
+                "--derivations",
+                paper.to_str().unwrap(),
+            ],
             dir,
         );
         assert_input_error(&o, key);

@@ -120,9 +120,10 @@ struct RawCycle {
 
 /// Reads `dir/paper.toml` (see the module docs).
 pub fn load(dir: &Path) -> Result<Paper, PaperError> {
-    let name = dir
-        .file_name()
-        .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
+    let name = dir.file_name().map_or_else(
+        || dir.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    );
     if !dir.is_dir() {
         return Err(PaperError::Io {
             path: dir.display().to_string(),
@@ -275,8 +276,14 @@ mod tests {
                 "title = \"T\"\nchecker = \"five-link gait\"\nrobot = \"r.toml\"\n",
                 "robot",
             ),
-            ("title = \"T\"\nchecker = \"robot\"\nrobot = \"r\"\n[cycle]\npublished = []\ndecimals = 4\nguess_scale = 1.1\nsource = \"S\"\n", "cycle.published"),
-            ("title = \"T\"\nchecker = \"robot\"\nrobot = \"r\"\n[cycle]\npublished = [1.0]\ndecimals = 4\nguess_scale = -1.0\nsource = \"S\"\n", "cycle.guess_scale"),
+            (
+                "title = \"T\"\nchecker = \"robot\"\nrobot = \"r\"\n[cycle]\npublished = []\ndecimals = 4\nguess_scale = 1.1\nsource = \"S\"\n",
+                "cycle.published",
+            ),
+            (
+                "title = \"T\"\nchecker = \"robot\"\nrobot = \"r\"\n[cycle]\npublished = [1.0]\ndecimals = 4\nguess_scale = -1.0\nsource = \"S\"\n",
+                "cycle.guess_scale",
+            ),
         ] {
             let e = parse_text(text).unwrap_err().to_string();
             assert!(e.contains(&format!(": {key}: ")), "{e}");

@@ -185,8 +185,11 @@ mod tests {
     #[test]
     fn the_index_counts_claims_and_checks_and_escapes_titles() {
         let e = Entry::from_summary("a-2000", &summary(&[true, false, true], 1));
-        assert_eq!((e.claims, e.holds, e.exact, e.checks, e.failing_checks), (3, 2, 1, 3, 1));
-        let h = html(&[e.clone()]);
+        assert_eq!(
+            (e.claims, e.holds, e.exact, e.checks, e.failing_checks),
+            (3, 2, 1, 3, 1)
+        );
+        let h = html(std::slice::from_ref(&e));
         assert!(h.contains("A &amp; B (2000) &lt;x&gt;"), "{h}");
         assert!(h.contains("2 of 3 hold (1 judged exactly)"));
         assert!(h.contains("<span class=\"bad\">1 of 3 FAIL</span>"));
@@ -207,7 +210,11 @@ mod tests {
             .unwrap();
         }
         std::fs::create_dir(dir.path().join("empty")).unwrap();
-        let names: Vec<String> = scan(dir.path()).unwrap().into_iter().map(|e| e.name).collect();
+        let names: Vec<String> = scan(dir.path())
+            .unwrap()
+            .into_iter()
+            .map(|e| e.name)
+            .collect();
         assert_eq!(names, ["a", "b"]);
     }
 }

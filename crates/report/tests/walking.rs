@@ -97,7 +97,11 @@ fn the_compass_gait_is_the_published_one_and_its_figures_are_deterministic() {
     assert!(a.stable);
     assert_eq!(a.multipliers.len(), 4);
     // Half a unit of the published 4th decimal, and the map solved to 1e-10.
-    assert!(a.published_difference <= 0.5e-4 + 1e-9, "{}", a.published_difference);
+    assert!(
+        a.published_difference <= 0.5e-4 + 1e-9,
+        "{}",
+        a.published_difference
+    );
     assert!(a.residual <= 1e-10);
     for c in a.checks() {
         assert_eq!(c.status, report::summary::CheckStatus::Pass, "{}", c.id);

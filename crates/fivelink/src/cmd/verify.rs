@@ -73,8 +73,8 @@ pub fn paper_dirs(arg: Option<&Path>) -> Result<Vec<PathBuf>, CliError> {
         return Ok(vec![p.to_path_buf()]);
     }
     let root = derivations_root()?;
-    let dirs = ledger::paper::folders(&root)
-        .map_err(|e| CliError::Input(one_line(&e.to_string())))?;
+    let dirs =
+        ledger::paper::folders(&root).map_err(|e| CliError::Input(one_line(&e.to_string())))?;
     if dirs.is_empty() {
         return Err(CliError::Input(format!(
             "{}: no paper folders",
@@ -86,10 +86,8 @@ pub fn paper_dirs(arg: Option<&Path>) -> Result<Vec<PathBuf>, CliError> {
 
 /// A paper's folder name, which names its report folder.
 fn folder_name(dir: &Path) -> String {
-    dir.file_name().map_or_else(
-        || "paper".to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    )
+    dir.file_name()
+        .map_or_else(|| "paper".to_string(), |n| n.to_string_lossy().into_owned())
 }
 
 /// Run `fivelink verify`.
@@ -172,7 +170,10 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
             .collect();
         handles
             .into_iter()
-            .map(|h| h.join().map_err(|_| CliError::Failed("a verify thread panicked".into())))
+            .map(|h| {
+                h.join()
+                    .map_err(|_| CliError::Failed("a verify thread panicked".into()))
+            })
             .collect()
     });
     let mut verified = Vec::with_capacity(dirs.len());
@@ -193,8 +194,8 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
         report::atomic::write_files(&dir, &v.files())
             .map_err(|e| CliError::Input(format!("--out: {e}")))?;
     }
-    let entries = report::index::scan(&args.out)
-        .map_err(|e| CliError::Failed(format!("--out: {e}")))?;
+    let entries =
+        report::index::scan(&args.out).map_err(|e| CliError::Failed(format!("--out: {e}")))?;
     report::atomic::write_files(
         &args.out,
         &[

@@ -33,7 +33,11 @@ pub fn ledger_checks(ledger: &ledger::LedgerReport) -> Vec<CheckRow> {
         .filter(|c| c.corrected_status == Some(ledger::Status::Fails))
         .count();
     vec![
-        own_checks::row("ledger.corrections_that_fail", corrected_failing as f64, 0.0),
+        own_checks::row(
+            "ledger.corrections_that_fail",
+            corrected_failing as f64,
+            0.0,
+        ),
         // Every exact verdict (printed and corrected) against the sampled one: two
         // independent routes to the same verdict, so any disagreement is a bug in one of them.
         own_checks::row(
@@ -80,7 +84,6 @@ pub fn claim_lines(ledger: &ledger::LedgerReport, rounded: &Summary) -> Vec<Clai
         })
         .collect()
 }
-
 
 /// The errata's lines: each failing claim, printed beside its correction, with the evidence.
 pub fn errata(ledger: &ledger::LedgerReport) -> Vec<Erratum> {
@@ -304,4 +307,3 @@ fn correction(e: &ledger::Erratum) -> (String, Option<Math>) {
         (None, _) => ("—".into(), None),
     }
 }
-

@@ -289,10 +289,7 @@ pub fn tolerances() -> Tolerances {
                 abs: 1e-9,
             },
         )
-        .with(
-            "walking.cycle.iterations",
-            Tol { rel: 0.0, abs: 1.0 },
-        )
+        .with("walking.cycle.iterations", Tol { rel: 0.0, abs: 1.0 })
         .with(
             "walking.paper_gait.printed.momentum_error",
             Tol {
@@ -336,4 +333,3 @@ pub fn tolerances() -> Tolerances {
             },
         )
 }
-

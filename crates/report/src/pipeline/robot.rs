@@ -99,7 +99,11 @@ pub fn run(
         ),
     ];
     notes.extend(lrep.errors.iter().map(|e| format!("Claim not loaded: {e}")));
-    notes.extend(figure_errors.iter().map(|e| format!("Figure not drawn: {e}")));
+    notes.extend(
+        figure_errors
+            .iter()
+            .map(|e| format!("Figure not drawn: {e}")),
+    );
 
     let mut report_sections = Vec::new();
     if let Some(c) = &cycle {

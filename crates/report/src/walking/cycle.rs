@@ -204,10 +204,12 @@ impl RobotCycle {
             .zip(&self.published)
             .zip(&names)
             .map(|((x, p), name)| {
+                // The published state with its own decimals, the computed one with two more.
+                let d = self.decimals as usize;
                 vec![
                     Cell::Text(format!("post-impact {name}")),
-                    num(*x),
-                    num(*p),
+                    Cell::Number(fixed(*x, d + 2)),
+                    Cell::Number(fixed(*p, d)),
                 ]
             })
             .collect();
@@ -345,13 +347,22 @@ impl RobotCycle {
     }
 }
 
+/// `v` with `decimals` decimals and a typographic minus, as the report's numbers are written.
+fn fixed(v: f64, decimals: usize) -> String {
+    format!("{v:.decimals$}").replace('-', "−")
+}
+
 fn num(v: f64) -> Cell {
     Cell::Number(number(v))
 }
 
 /// "10 %" for a guess scale of 1.1.
 fn guess_text(c: &RobotCycle) -> String {
-    format!("{} %", number(((c.guess_scale - 1.0) * 100.0).abs()))
+    // Rounded to 0.1 %: the scale is written with a few decimals (1.1).
+    format!(
+        "{} %",
+        fixed(((c.guess_scale - 1.0) * 100.0).abs(), 1).trim_end_matches(".0")
+    )
 }
 
 /// Every link as a segment from its joint to its far end, at configuration `q`, in the
@@ -370,7 +381,10 @@ fn limbs(spec: &RobotSpec, d: &walk::RobotDynamics, q: &[f64]) -> Vec<[[f64; 2];
             None => [0.0, 0.0],
             Some(p) => {
                 let at = link.at.value;
-                [base[p][0] + at * phi[p].cos(), base[p][1] + at * phi[p].sin()]
+                [
+                    base[p][0] + at * phi[p].cos(),
+                    base[p][1] + at * phi[p].sin(),
+                ]
             }
         };
         let l = link.length.value;
