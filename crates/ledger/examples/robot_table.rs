@@ -33,6 +33,12 @@ fn main() {
             c.difference.as_deref().unwrap_or("")
         );
     }
+    if std::env::var_os("ROBOT_TABLE_MATH").is_some() {
+        for c in &rep.claims {
+            let m = c.printed_math.as_ref().map_or("", |m| m.latex.as_str());
+            println!("{:<20} {m}", c.id);
+        }
+    }
     for e in &rep.errors {
         println!("error: {e}");
     }

@@ -199,6 +199,7 @@ impl Ledger {
             truth,
             reg,
             five_link.as_ref().map(|f| f as &dyn exact::ExactTruth),
+            &typeset::names(),
         );
         LedgerReport {
             claims,

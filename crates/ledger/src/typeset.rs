@@ -3,7 +3,7 @@
 //! out in the paper's style, `symbolic::print`), in the paper's notation.
 
 use serde::Serialize;
-use symbolic::print::{self, Names};
+use symbolic::print::{self, Names, Style};
 use symbolic::typeset::{self, parse_syntax};
 
 use crate::data::Body;
@@ -159,7 +159,11 @@ fn rows<T: Clone>(entries: &[T], shape: (usize, usize)) -> Vec<Vec<T>> {
 
 /// A body as written (printed or corrected): one formula, or the matrix of its entries.
 pub fn body(body: &Body, shape: (usize, usize)) -> Result<Math, symbolic::Error> {
-    let names = names();
+    body_in(body, shape, &names())
+}
+
+/// [`body`] with the symbols printed by `names`.
+pub fn body_in(body: &Body, shape: (usize, usize), names: &Names) -> Result<Math, symbolic::Error> {
     let texts: Vec<&str> = match body {
         Body::Entries(es) => es.iter().map(|e| e.text.as_str()).collect(),
         Body::Matrix(m) => vec![m.text.as_str()],
@@ -169,8 +173,8 @@ pub fn body(body: &Body, shape: (usize, usize)) -> Result<Math, symbolic::Error>
         .iter()
         .map(|t| parse_syntax(t))
         .collect::<Result<Vec<_>, _>>()?;
-    let latex: Vec<String> = trees.iter().map(|t| t.latex(&names)).collect();
-    let mathml: Vec<String> = trees.iter().map(|t| t.mathml(&names)).collect();
+    let latex: Vec<String> = trees.iter().map(|t| t.latex(names)).collect();
+    let mathml: Vec<String> = trees.iter().map(|t| t.mathml(names)).collect();
     Ok(Math {
         latex: typeset::matrix_latex(&rows(&latex, shape)),
         mathml: typeset::math_element(&typeset::matrix_mathml(&rows(&mathml, shape))),
@@ -180,17 +184,25 @@ pub fn body(body: &Body, shape: (usize, usize)) -> Result<Math, symbolic::Error>
 /// Generated entries (exmex text in the paper's layout, as [`crate::exact::entries`] writes
 /// them), laid out again from their normal form.
 pub fn generated(entries: &[String], shape: (usize, usize)) -> Result<Math, symbolic::Error> {
-    let names = names();
-    let style = crate::exact::style();
+    generated_in(entries, shape, &names(), &crate::exact::style())
+}
+
+/// [`generated`] with the symbols printed by `names`, laid out in `style`.
+pub fn generated_in(
+    entries: &[String],
+    shape: (usize, usize),
+    names: &Names,
+    style: &Style,
+) -> Result<Math, symbolic::Error> {
     let nodes = entries
         .iter()
-        .map(|e| symbolic::parse(e).map(|x| print::layout(&x, &style)))
+        .map(|e| symbolic::parse(e).map(|x| print::layout(&x, style)))
         .collect::<Result<Vec<_>, _>>()?;
     let shape = if nodes.len() == 1 { (1, 1) } else { shape };
-    let latex: Vec<String> = nodes.iter().map(|n| print::latex(n, &names)).collect();
+    let latex: Vec<String> = nodes.iter().map(|n| print::latex(n, names)).collect();
     let mathml: Vec<String> = nodes
         .iter()
-        .map(|n| print::mathml_fragment(n, &names))
+        .map(|n| print::mathml_fragment(n, names))
         .collect();
     Ok(Math {
         latex: typeset::matrix_latex(&rows(&latex, shape)),

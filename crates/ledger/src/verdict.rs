@@ -11,15 +11,18 @@ use crate::exact::{self, ExactTruth};
 use crate::registry::Registry;
 use crate::report::{ClaimResult, Method, ReadingResidual};
 use crate::typeset;
+use symbolic::print::Names;
 
 /// Judges every claim against `truth` (sampled) and, where `exact` is given and the claim is
-/// in the exact class, exactly; `reg` is the registry the claims were read against.
+/// in the exact class, exactly; `reg` is the registry the claims were read against, `names`
+/// how its symbols are typeset.
 pub(crate) fn claim_results(
     claims: &[Claim],
     defs: &Definitions,
     truth: &dyn TruthSource,
     reg: &Registry,
     exact: Option<&dyn ExactTruth>,
+    names: &Names,
 ) -> Vec<ClaimResult> {
     let readings = truth.readings();
     let style = exact.map(ExactTruth::style);
@@ -73,13 +76,14 @@ pub(crate) fn claim_results(
             generated: failed.map(|(v, s)| exact::joined_in(c, &v.truth, s)),
             generated_entries: generated_entries.clone(),
             shape: c.target.shape,
-            printed_math: typeset::body(&c.printed, c.target.shape).ok(),
+            printed_math: typeset::body_in(&c.printed, c.target.shape, names).ok(),
             corrected_math: c
                 .corrected
                 .as_ref()
-                .and_then(|b| typeset::body(b, c.target.shape).ok()),
-            generated_math: failed
-                .and_then(|_| typeset::generated(&generated_entries, c.target.shape).ok()),
+                .and_then(|b| typeset::body_in(b, c.target.shape, names).ok()),
+            generated_math: failed.and_then(|(_, s)| {
+                typeset::generated_in(&generated_entries, c.target.shape, names, s).ok()
+            }),
             corrected_exact_status: corrected_exact,
             residual: base.residual,
             holds_under: check::minimal(&holding),

@@ -44,6 +44,17 @@ fn goswamis_printed_model_and_impact_hold_on_the_compass_gait_file() {
         // Every point was usable: 8 with the file's parameters, 64 perturbed.
         assert_eq!(c.points, 72, "{}", c.id);
     }
+    // Typeset in Goswami's notation: θs, θ̇ns, m_H.
+    let latex = |id: &str| {
+        let c = rep.claims.iter().find(|c| c.id == id).expect("claim");
+        c.printed_math.as_ref().expect("typeset").latex.clone()
+    };
+    assert_eq!(
+        latex("M12"),
+        "-m \\, l \\, b \\, \\cos(\\theta_{s} - \\theta_{ns})"
+    );
+    assert!(latex("N21").contains("\\dot{\\theta}_{ns}"));
+    assert!(latex("M22").contains("m_{H}"));
 }
 
 /// A claim written wrong on purpose fails exactly, with printed − true as its difference;
@@ -243,4 +254,42 @@ fn ambiguous_or_clashing_robots_are_refused() {
     let err = RobotLedger::from_str("", "empty.toml", &chain(2, "M11")).unwrap_err();
     assert!(err.to_string().contains("`M11`"), "{err}");
     assert!(RobotLedger::from_str("", "empty.toml", &chain(2, "k")).is_ok());
+}
+
+/// The impact claims are not true by construction: written without the permutation that takes
+/// Goswami's order back to the file's, the same matrices fail; and the transition holds at
+/// any configuration, not only at heel strike (the angular momenta it conserves depend on the
+/// inter-leg angle alone), which is what `at = "random"` finds.
+#[test]
+fn the_impact_claim_fails_without_the_permutation_and_holds_anywhere() {
+    let spec = robot("compass-gait.toml");
+    let data = std::fs::read_to_string(root().join("derivations/goswami-1998/claims.toml"))
+        .expect("claims");
+    let text = format!(
+        "{}\n{}",
+        data.replace("at = \"heel_strike\"", "at = \"random\""),
+        r#"
+[[claim]]
+id = "impact_in_goswamis_order"
+equation = "test"
+target = "dq_plus"
+form = "matrix"
+at = "heel_strike"
+printed = "inv(Qp) * Qm * P * dq"
+"#
+    );
+    let l = RobotLedger::from_str(&text, "variant.toml", &spec).expect("loads");
+    let rep = l.check();
+    let get = |id: &str| rep.claims.iter().find(|c| c.id == id).expect("claim");
+    assert_eq!(get("impact_in_goswamis_order").status, Status::Fails);
+    // The swapped velocities differ by O(1) of their scale.
+    assert!(get("impact_in_goswamis_order").residual > 1e-2);
+    for id in ["impact_velocity", "impact_relabelling"] {
+        assert_eq!(
+            get(id).status,
+            Status::Holds,
+            "{id} at random configurations"
+        );
+        assert_eq!(get(id).points, 72, "{id}");
+    }
 }

@@ -5,8 +5,8 @@
 //! joints, centres of mass and points), against:
 //! * the paper's five-link: today's closed-form geometry (`model::Robot`: joints, centres of
 //!   mass, V, D_true) for both conventions, at random states;
-//! * the compass gait: the hip and foot positions and Goswami's printed g(θ) as the gradient
-//!   of V;
+//! * the compass gait: the hip and foot positions (Goswami's printed model is claims data,
+//!   `derivations/goswami-1998`, judged by the ledger);
 //! * RABBIT: the upright pose at q = 0, and every actuator working on its own coordinate alone.
 
 #![allow(
@@ -197,19 +197,12 @@ proptest! {
         prop_assert!(dv.abs() < 1e-12, "V differs by {dv:e}");
     }
 
-    /// Goswami's g(θ) (θ = (θns, θs)) is the gradient of the file's V: central differences
-    /// with h = 1e-5 have truncation error ~h² |V'''| ≈ 1e-10 × 200 J, so 1e-7.
+    /// The compass gait's hip and swing foot sit where its comment says (Goswami's printed
+    /// model itself is claims data, `derivations/goswami-1998`, judged by the ledger).
     #[test]
-    fn the_compass_gait_file_has_goswamis_gravity_vector(ths in -1.5f64..1.5, thns in -1.5f64..1.5) {
+    fn the_compass_gait_file_places_its_hip_and_foot(ths in -1.5f64..1.5, thns in -1.5f64..1.5) {
         let spec = load("compass-gait.toml");
-        let (m, mh, a, b, l, g) = (5.0, 10.0, 0.5, 0.5, 1.0, 9.8);
-        let v = |ths: f64, thns: f64| Pose::new(&spec, &[ths, thns]).potential(&spec);
-        let h = 1e-5;
-        let dv_dthns = (v(ths, thns + h) - v(ths, thns - h)) / (2.0 * h);
-        let dv_dths = (v(ths + h, thns) - v(ths - h, thns)) / (2.0 * h);
-        let printed = [m * b * g * thns.sin(), -(mh * l + m * a + m * l) * g * ths.sin()];
-        prop_assert!((dv_dthns - printed[0]).abs() < 1e-7, "{dv_dthns} vs {}", printed[0]);
-        prop_assert!((dv_dths - printed[1]).abs() < 1e-7, "{dv_dths} vs {}", printed[1]);
+        let l = 1.0;
         // Hip and foot: l (−sin θs, cos θs) and hip + l (sin θns, −cos θns), to rounding.
         let pose = Pose::new(&spec, &[ths, thns]);
         let hip = Vector2::new(-l * ths.sin(), l * ths.cos());

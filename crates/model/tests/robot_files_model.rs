@@ -2,8 +2,11 @@
 //! or independent closed forms:
 //! * the paper's biped, both conventions: today's closed form `model::Robot` (M, H, G, D, T, V,
 //!   swing ankle and its Jacobian), at random states;
-//! * the compass gait: Goswami, Thuilot & Espiau (1998)'s printed M(θ), N(θ, θ̇) (H = N θ̇) and
-//!   g(θ), in their order θ = (θns, θs), both from the vertical.
+//! * RABBIT: the automatic-differentiation route.
+//!
+//! The compass gait's published model (Goswami, Thuilot & Espiau 1998: M(θ), N(θ, θ̇), g(θ) and
+//! the impact) is claims data, `derivations/goswami-1998/claims.toml`, judged by the ledger
+//! against this file's model (`crates/ledger/tests/robot.rs`).
 
 mod common;
 
@@ -12,7 +15,7 @@ use std::path::PathBuf;
 use model::spec::RobotSpec;
 use model::tree::{Model, Site};
 use model::{Convention, Params, Robot, Vector5};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use proptest::prelude::*;
 
 fn load(name: &str) -> RobotSpec {
@@ -80,44 +83,6 @@ proptest! {
         let j = model.jacobian(Site::Point(ankle), &qd).unwrap();
         let jr = robot.foot_jacobian(&q);
         prop_assert!(max_diff(j.as_slice(), jr.as_slice()) <= 1e-13 * scale(jr.as_slice()));
-    }
-
-    /// Goswami's printed model of the compass gait (their order θ = (θns, θs); the file's is
-    /// (θs, θns), so P swaps the two): M_file = P M P, H_file = P N θ̇, G_file = P g. Entries of
-    /// ~10 kg m², products of two rounded cosines: 1e-13 relative.
-    #[test]
-    fn the_compass_gait_file_gives_goswamis_printed_model(
-        ths in -1.5f64..1.5, thns in -1.5f64..1.5, dths in -5.0f64..5.0, dthns in -5.0f64..5.0
-    ) {
-        let spec = load("compass-gait.toml");
-        let model = Model::new(&spec).expect("valid file");
-        let (m, mh, a, b, l, g) = (5.0, 10.0, 0.5, 0.5, 1.0, 9.8);
-        let c = (ths - thns).cos();
-        let s = (ths - thns).sin();
-        let m_g = DMatrix::from_row_slice(2, 2, &[
-            m * b * b, -m * l * b * c,
-            -m * l * b * c, (mh + m) * l * l + m * a * a,
-        ]);
-        let n_g = DMatrix::from_row_slice(2, 2, &[
-            0.0, m * l * b * s * dths,
-            -m * l * b * s * dthns, 0.0,
-        ]);
-        let g_g = DVector::from_row_slice(&[
-            m * b * g * thns.sin(),
-            -(mh * l + m * a + m * l) * g * ths.sin(),
-        ]);
-        let dtheta = DVector::from_row_slice(&[dthns, dths]);
-        let h_g = &n_g * &dtheta;
-        let p = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 1.0, 0.0]);
-        let q = DVector::from_row_slice(&[ths, thns]);
-        let dq = DVector::from_row_slice(&[dths, dthns]);
-        let t = model.terms(&q, &dq).unwrap();
-        let want_m = &p * &m_g * &p;
-        let want_h = &p * &h_g;
-        let want_g = &p * &g_g;
-        prop_assert!(max_diff(t.m.as_slice(), want_m.as_slice()) <= 1e-13 * 20.0);
-        prop_assert!(max_diff(t.h.as_slice(), want_h.as_slice()) <= 1e-13 * 20.0 * 25.0);
-        prop_assert!(max_diff(t.g.as_slice(), want_g.as_slice()) <= 1e-13 * 200.0);
     }
 }
 

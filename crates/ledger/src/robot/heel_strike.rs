@@ -63,3 +63,42 @@ pub fn configuration(spec: &RobotSpec, model: &Model, rng: &mut Rng) -> Option<V
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every configuration found has the swing foot on the slope (to 1e-13 of the robot's
+    /// size, the stopping rule) and ahead of the stance foot; the inter-leg angle varies.
+    #[test]
+    fn configurations_have_both_feet_on_the_ground_and_the_legs_apart() {
+        let spec =
+            model::robot_file::parse_str(include_str!("../../../../robots/compass-gait.toml"))
+                .expect("shipped file");
+        let model = Model::new(&spec).expect("valid");
+        let walking = spec.walking.as_ref().expect("[walking]");
+        let (s, c) = walking.slope.value.sin_cos();
+        let mut rng = Rng::new(7);
+        let mut alphas = Vec::new();
+        for _ in 0..50 {
+            let q = configuration(&spec, &model, &mut rng).expect("found");
+            assert!(q.iter().all(|x| x.abs() <= PI));
+            let p = model
+                .position(
+                    Site::Point(walking.swing_point),
+                    &DVector::from_column_slice(&q),
+                )
+                .unwrap();
+            // Legs of 1 m each: size 2 m.
+            assert!(
+                (p.x * s + p.y * c).abs() <= 2e-13,
+                "height {}",
+                p.x * s + p.y * c
+            );
+            assert!(p.x * c - p.y * s > 2e-3);
+            alphas.push((q[1] - q[0]) / 2.0);
+        }
+        let spread = alphas.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        assert!(spread > 0.5, "α stays near zero: {spread}");
+    }
+}

@@ -198,6 +198,7 @@ impl RobotLedger {
             &self.truth,
             &self.vocabulary.registry,
             Some(&exact),
+            &vocabulary::names(&self.spec),
         );
         LedgerReport {
             claims,

@@ -114,3 +114,50 @@ pub fn perturbed(spec: &RobotSpec, rng: &mut Rng) -> Result<RobotSpec, SampleErr
         .collect();
     with_numbers(spec, &numbers)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn compass() -> RobotSpec {
+        model::robot_file::parse_str(include_str!("../../../../robots/compass-gait.toml"))
+            .expect("shipped file")
+    }
+
+    /// Re-evaluating the file with its own numbers gives the file back, bit for bit (the same
+    /// expressions through the same evaluator).
+    #[test]
+    fn the_files_own_numbers_give_the_file_back() {
+        let spec = compass();
+        assert_eq!(with_numbers(&spec, &[]).unwrap(), spec);
+    }
+
+    /// A perturbed sample scales the plain numbers within ±20 %, recomputes l = a + b, and
+    /// carries the new values into every number that is written with them.
+    #[test]
+    fn perturbed_parameters_flow_into_the_robot() {
+        let spec = compass();
+        let mut rng = Rng::new(11);
+        for _ in 0..20 {
+            let p = perturbed(&spec, &mut rng).unwrap();
+            let v = |s: &RobotSpec, n: &str| {
+                s.parameters
+                    .iter()
+                    .find(|x| x.name == n)
+                    .unwrap()
+                    .quantity
+                    .value
+            };
+            for n in ["m", "mH", "a", "b", "g"] {
+                let r = v(&p, n) / v(&spec, n);
+                assert!((0.8..=1.2).contains(&r), "{n}: {r}");
+            }
+            // a + b in floating point, as exmex computes it.
+            assert_eq!(v(&p, "l"), v(&p, "a") + v(&p, "b"));
+            assert_eq!(p.links[0].length.value, v(&p, "l"));
+            assert_eq!(p.links[1].com.value, v(&p, "b"));
+            assert_eq!(p.point_masses[0].mass.value, v(&p, "mH"));
+            assert_eq!(p.gravity.value, v(&p, "g"));
+        }
+    }
+}
