@@ -135,6 +135,10 @@ mod tests {
     /// A perturbed sample scales the plain numbers within ±20 %, recomputes l = a + b, and
     /// carries the new values into every number that is written with them.
     #[test]
+    #[allow(
+        clippy::float_cmp,
+        reason = "each number is the same value evaluated once and copied, or the same sum"
+    )]
     fn perturbed_parameters_flow_into_the_robot() {
         let spec = compass();
         let mut rng = Rng::new(11);
