@@ -293,3 +293,41 @@ printed = "inv(Qp) * Qm * P * dq"
         assert_eq!(get(id).points, 72, "{id}");
     }
 }
+
+/// The verdicts on Goswami's data do not depend on where the sampler looks: for any seed of
+/// the sampled points, every claim holds and every exact verdict agrees with the sampled one.
+mod any_seed {
+    use super::*;
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, FileFailurePersistence, RngSeed};
+
+    fn config() -> Config {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/proptest-regressions/robot.txt"
+        );
+        Config {
+            cases: 16,
+            rng_seed: RngSeed::Fixed(0x1998),
+            failure_persistence: Some(Box::new(FileFailurePersistence::Direct(path))),
+            ..Config::default()
+        }
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+        #[test]
+        fn goswamis_claims_hold_at_any_seed(seed in any::<u64>()) {
+            let spec = robot("compass-gait.toml");
+            let sampling = ledger::robot::RobotSampling { seed, case_points: 4, perturbed: 16 };
+            let dir = root().join("derivations/goswami-1998");
+            let l = RobotLedger::load_with(&dir, &spec, &sampling).expect("loads");
+            let rep = l.check();
+            for c in &rep.claims {
+                prop_assert_eq!(c.status, Status::Holds, "{} at seed {}", &c.id, seed);
+                prop_assert_eq!(c.sampled_status, c.status, "{}", &c.id);
+                prop_assert_eq!(c.points, 20, "{}", &c.id);
+            }
+        }
+    }
+}
