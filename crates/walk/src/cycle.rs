@@ -15,14 +15,15 @@
 //!
 //! DP is taken by central differences with one Richardson extrapolation, column j from
 //! P(x ± δ_j e_j) and P(x ± δ_j/2 e_j): D = (4 D(δ/2) − D(δ))/3, truncation error O(δ⁴).
-//! The step is δ_j = ε^{1/3} max(1, |x_j|), ε = max(rtol, atol) of the integration (1e-4 at
-//! the default 1e-12). The integration error enters as (its non-smooth part)/δ ≤ ε/δ = ε^{2/3}
-//! at worst. Measured on the compass gait's fixed point along a fixed direction: a plain
+//! The step is δ_j = ε^{1/3} max(1, |x_j|), ε = max(rtol, atol) of the integration (2.7e-4
+//! at the default 2e-11). The integration error enters as (its non-smooth part)/δ ≤ ε/δ = ε^{2/3}
+//! at worst. Measured on the compass gait's fixed point along a fixed direction (at 1e-12): a plain
 //! central difference is off by ~27 δ² (2.7e-3 at δ = 1e-2, 3e-7 at 1e-4: the heel-strike
 //! time gives the map large higher derivatives), the extrapolated one agrees with itself to
 //! 1e-11 for every δ from 8e-4 down to 1e-5, i.e. the map's non-smooth part is far below ε;
 //! at δ = ε^{1/3} DP is good to ~1e-10, ample for Newton's quadratic phase and for the
-//! multipliers.
+//! multipliers. At the default tolerance the multipliers agree with those of a run at 1e-13
+//! to 3e-10 (`tests/accuracy.rs`).
 
 use crate::dynamics::Dynamics;
 use crate::error::Error;

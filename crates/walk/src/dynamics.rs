@@ -8,8 +8,12 @@
 //!
 //! The trait works on slices so that one implementation serves robots loaded at run time;
 //! [`Dynamics::passive_acceleration`] is called once per right-hand-side evaluation and should
-//! not allocate.
+//! not allocate. The integrator works on the model's own [`Dynamics::State`]: `Vec<f64>` for
+//! a robot loaded at run time, a fixed-size array on the fixed-size route
+//! ([`crate::fixed::Phase`]), so that a step there never touches the heap; the hot path
+//! ([`Dynamics::vector_field`], [`Dynamics::swing_point_at`]) takes that state directly.
 
+use dopri::State;
 use nalgebra::DMatrix;
 
 /// The extended (floating-base) model at one configuration, in the coordinates
@@ -29,8 +33,31 @@ pub trait Dynamics {
     /// The model's error (e.g. a singular mass matrix).
     type Error: std::error::Error + Send + Sync + 'static;
 
+    /// The integrator's state x = (q, q̇), 2n components, q first.
+    type State: State;
+
     /// The number n of generalised coordinates.
     fn dof(&self) -> usize;
+
+    /// `x` (2n components: q then q̇) as a [`Dynamics::State`]; `x` has been checked to have
+    /// 2n finite components.
+    fn to_state(&self, x: &[f64]) -> Self::State;
+
+    /// ẋ = (q̇, q̈) of the unactuated robot at x = (q, q̇), written into `dx`: the right-hand
+    /// side the integrator calls. By default from [`Dynamics::passive_acceleration`].
+    fn vector_field(&self, x: &Self::State, dx: &mut Self::State) -> Result<(), Self::Error> {
+        let n = self.dof();
+        let (q, dq) = x.as_slice().split_at(n);
+        let (dq_out, ddq) = dx.as_mut_slice().split_at_mut(n);
+        dq_out.copy_from_slice(dq);
+        self.passive_acceleration(q, dq, ddq)
+    }
+
+    /// The swing point at state `x` (from its q part): the guard's input, evaluated at every
+    /// integration step. By default [`Dynamics::swing_point`].
+    fn swing_point_at(&self, x: &Self::State) -> [f64; 2] {
+        self.swing_point(&x.as_slice()[..self.dof()])
+    }
 
     /// q̈ of the unactuated robot (U = 0): M(q) q̈ = −C(q, q̇) q̇ − G(q), written into `ddq`.
     fn passive_acceleration(

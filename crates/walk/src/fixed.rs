@@ -1,8 +1,9 @@
 //! The walking layer on the fixed-size route of the general model (`model::tree::FixedModel`):
-//! the same robot as [`crate::RobotDynamics`], with the right-hand side (passive forward
-//! dynamics) and the guard (the swing point) evaluated on stack arrays, without allocation.
-//! The impact's extended model, the energies and the angular momentum are evaluated once per
-//! step and come from the dynamic route.
+//! the same robot as [`crate::RobotDynamics`], integrated on a fixed-size state ([`Phase`]),
+//! with the right-hand side (passive forward dynamics) and the guard (the swing point)
+//! evaluated on stack arrays: a step's integration never touches the heap. The impact's
+//! extended model and the angular momentum are evaluated once per step and come from the
+//! dynamic route.
 
 use crate::dynamics::{Dynamics, Extended};
 use crate::error::Error;
@@ -13,6 +14,31 @@ use crate::swap::Swap;
 use model::spec::RobotSpec;
 use model::tree::{FixedModel, ModelError, Site};
 use nalgebra::SVector;
+
+/// The state x = (q, q̇) of an N-coordinate robot on the fixed-size route: q in row 0, q̇ in
+/// row 1, contiguous (`[[f64; N]; 2]` flattens to the 2N components q then q̇), so that dopri
+/// integrates it on the stack. (A `[f64; 2N]` cannot be named with N a generic parameter.)
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Phase<const N: usize>(pub [[f64; N]; 2]);
+
+impl<const N: usize> dopri::State for Phase<N> {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        2 * N
+    }
+    #[inline(always)]
+    fn as_slice(&self) -> &[f64] {
+        self.0.as_flattened()
+    }
+    #[inline(always)]
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        self.0.as_flattened_mut()
+    }
+    #[inline(always)]
+    fn zeros_like(&self) -> Self {
+        Phase([[0.0; N]; 2])
+    }
+}
 
 /// A robot file's model with N coordinates and A actuators on the fixed-size route.
 #[derive(Clone, Debug)]
@@ -42,9 +68,35 @@ fn sv<const N: usize>(x: &[f64]) -> SVector<f64, N> {
 
 impl<const N: usize, const A: usize> Dynamics for FixedRobotDynamics<N, A> {
     type Error = ModelError;
+    type State = Phase<N>;
 
     fn dof(&self) -> usize {
         N
+    }
+
+    fn to_state(&self, x: &[f64]) -> Phase<N> {
+        Phase(std::array::from_fn(|r| {
+            std::array::from_fn(|i| x[r * N + i])
+        }))
+    }
+
+    #[inline]
+    fn vector_field(&self, x: &Phase<N>, dx: &mut Phase<N>) -> Result<(), ModelError> {
+        let [q, dq] = &x.0;
+        let ddq = self.fixed.forward_dynamics(
+            &SVector::from(*q),
+            &SVector::from(*dq),
+            &SVector::zeros(),
+        )?;
+        dx.0 = [*dq, ddq.into()];
+        Ok(())
+    }
+
+    #[inline]
+    fn swing_point_at(&self, x: &Phase<N>) -> [f64; 2] {
+        self.fixed
+            .position(self.swing, &SVector::from(x.0[0]))
+            .map_or([f64::NAN; 2], |p| [p.x, p.y])
     }
 
     fn passive_acceleration(

@@ -29,19 +29,45 @@ impl Ground {
 
     /// Height of `p` above the ground line, along its upward normal (sin γ, cos γ).
     pub fn height(&self, p: [f64; 2]) -> f64 {
-        let (s, c) = self.slope.sin_cos();
-        p[0] * s + p[1] * c
+        self.axes().height(p)
     }
 
     /// Distance of `p` ahead of the stance contact along the ground, (cos γ, −sin γ).
     pub fn ahead(&self, p: [f64; 2]) -> f64 {
+        self.axes().ahead(p)
+    }
+
+    /// The ground's directions, for evaluating [`Ground::height`] and [`Ground::ahead`]
+    /// many times (the guard at every integration step) with one sine and cosine.
+    pub(crate) fn axes(&self) -> Axes {
         let (s, c) = self.slope.sin_cos();
-        p[0] * c - p[1] * s
+        Axes { s, c }
     }
 
     /// The point of the ground line `d` ahead of the origin (negative: behind).
     pub fn point(&self, d: f64) -> [f64; 2] {
         let (s, c) = self.slope.sin_cos();
         [d * c, -d * s]
+    }
+}
+
+/// sin γ and cos γ of a [`Ground`], computed once ([`Ground::axes`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Axes {
+    s: f64,
+    c: f64,
+}
+
+impl Axes {
+    /// [`Ground::height`].
+    #[inline]
+    pub(crate) fn height(&self, p: [f64; 2]) -> f64 {
+        p[0] * self.s + p[1] * self.c
+    }
+
+    /// [`Ground::ahead`].
+    #[inline]
+    pub(crate) fn ahead(&self, p: [f64; 2]) -> f64 {
+        p[0] * self.c - p[1] * self.s
     }
 }

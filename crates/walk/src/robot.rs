@@ -54,9 +54,14 @@ fn or_nan2(r: Result<Vector2<f64>, ModelError>) -> [f64; 2] {
 
 impl Dynamics for RobotDynamics {
     type Error = ModelError;
+    type State = Vec<f64>;
 
     fn dof(&self) -> usize {
         self.fixed().dof()
+    }
+
+    fn to_state(&self, x: &[f64]) -> Vec<f64> {
+        x.to_vec()
     }
 
     fn passive_acceleration(

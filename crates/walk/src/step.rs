@@ -13,19 +13,30 @@ use crate::error::Error;
 use crate::ground::Ground;
 use crate::impact::{Impact, impact};
 use crate::swap::Swap;
-use dopri::{Direction, Event, Options};
+use dopri::{Direction, Event, Options, Output, State as _};
 use std::cell::RefCell;
 
 /// At most this many phases (passes of the swing point ahead of or behind the stance
 /// contact) per step.
 const MAX_PHASES: usize = 64;
 
+/// The default relative and absolute tolerance of a step's integration, 2e-11.
+///
+/// Chosen so that the step-to-step map is accurate to well inside the fixed-point search's
+/// 1e-10 ([`crate::CycleOptions`]). Measured on the compass gait against a run at 1e-13
+/// (itself within 2e-13 of one at 1e-14): the map P(x) is off by 3.8e-11 at the published
+/// fixed point and 4.9e-11 at a guess 10 % away (DOPRI5's error is ~2× its tolerance here),
+/// the fixed point by 2.5e-11, the Floquet multipliers by 3e-10; `tests/accuracy.rs` holds
+/// these to 1e-10 (1e-8 for the multipliers). A step takes 687 right-hand sides, 1239 at
+/// the previous default 1e-12 (DOPRI5's step grows as tol^{-1/5}).
+pub const DEFAULT_TOLERANCE: f64 = 2e-11;
+
 /// Integration settings of a step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepOptions {
-    /// Relative tolerance of the integration (default 1e-12).
+    /// Relative tolerance of the integration (default [`DEFAULT_TOLERANCE`]).
     pub rtol: f64,
-    /// Absolute tolerance of the integration (default 1e-12).
+    /// Absolute tolerance of the integration (default [`DEFAULT_TOLERANCE`]).
     pub atol: f64,
     /// No heel strike within this time after the step's start is an error
     /// ([`Error::NoHeelStrike`]), s (default 10).
@@ -38,8 +49,8 @@ pub struct StepOptions {
 impl Default for StepOptions {
     fn default() -> Self {
         StepOptions {
-            rtol: 1e-12,
-            atol: 1e-12,
+            rtol: DEFAULT_TOLERANCE,
+            atol: DEFAULT_TOLERANCE,
             max_time: 10.0,
             record: false,
         }
@@ -124,20 +135,9 @@ impl<D: Dynamics> Walker<D> {
         }
     }
 
-    /// The swing point's distance ahead of the stance contact at state `x`.
-    fn ahead(&self, x: &[f64]) -> f64 {
-        let n = self.model.dof();
-        self.ground.ahead(self.model.swing_point(&x[..n]))
-    }
-
-    /// The swing point's height above the ground at state `x`.
-    fn height(&self, x: &[f64]) -> f64 {
-        let n = self.model.dof();
-        self.ground.height(self.model.swing_point(&x[..n]))
-    }
-
     /// Integrates the single-support phase from `x0` to heel strike: (duration, state,
-    /// trajectory, evaluations).
+    /// trajectory, evaluations). The integration runs on the model's [`Dynamics::State`];
+    /// states are stored only when [`StepOptions::record`] asks for the trajectory.
     #[allow(
         clippy::type_complexity,
         reason = "private; the tuple is destructured at once"
@@ -146,26 +146,44 @@ impl<D: Dynamics> Walker<D> {
         &self,
         x0: &[f64],
     ) -> Result<(f64, Vec<f64>, Vec<(f64, Vec<f64>)>, usize), Error> {
-        let n = self.model.dof();
         let failure: RefCell<Option<D::Error>> = RefCell::new(None);
-        let rhs = |_t: f64, y: &Vec<f64>, dy: &mut Vec<f64>| {
-            let (q, dq) = y.split_at(n);
-            dy[..n].copy_from_slice(dq);
-            if let Err(e) = self.model.passive_acceleration(q, dq, &mut dy[n..]) {
-                dy.iter_mut().for_each(|v| *v = f64::NAN);
+        let rhs = |_t: f64, y: &D::State, dy: &mut D::State| {
+            if let Err(e) = self.model.vector_field(y, dy) {
+                dy.as_mut_slice().iter_mut().for_each(|v| *v = f64::NAN);
                 failure.borrow_mut().get_or_insert(e);
             }
         };
-        let (mut t, mut y) = (0.0, x0.to_vec());
+        let (mut t, mut y) = (0.0, self.model.to_state(x0));
+        // Both events of a phase ahead of the stance contact read the swing point at the
+        // same state at the end of every integration step: it is computed once per state
+        // (remembered with the state's bits, so a value is reused only for the same input).
+        let memo = RefCell::new((y.clone(), self.model.swing_point_at(&y)));
+        let swing = |x: &D::State| -> [f64; 2] {
+            let mut m = memo.borrow_mut();
+            let same =
+                m.0.as_slice()
+                    .iter()
+                    .map(|v| v.to_bits())
+                    .eq(x.as_slice().iter().map(|v| v.to_bits()));
+            if !same {
+                m.0.clone_from(x);
+                m.1 = self.model.swing_point_at(x);
+            }
+            m.1
+        };
+        let axes = self.ground.axes();
+        let height = |x: &D::State| axes.height(swing(x));
+        let ahead = |x: &D::State| axes.ahead(swing(x));
         let mut h0: Option<f64> = None;
+        let record = self.options.record;
         let mut trajectory = Vec::new();
-        if self.options.record {
-            trajectory.push((0.0, y.clone()));
+        if record {
+            trajectory.push((0.0, x0.to_vec()));
         }
         let mut evaluations = 0;
         // The phase comes from the event that ended the previous one, not from the sign at
         // its end: an event's state is located to ~1e-12 in t and may sit on either side.
-        let mut ahead_now = self.ahead(&y) > 0.0;
+        let mut ahead_now = ahead(&y) > 0.0;
         let tf = self.options.max_time;
         // Each phase but the last ends at a crossing of "ahead"; a robot that rocks about
         // the stance contact more often than this within max_time is treated as no strike.
@@ -173,25 +191,33 @@ impl<D: Dynamics> Walker<D> {
             if t >= tf {
                 break;
             }
+            // Without a trajectory to keep, no output point at all (only the end and the
+            // events): nothing is stored per step.
+            let output = if record {
+                Output::Steps
+            } else {
+                Output::Times(Vec::new())
+            };
             let mut opts = Options::default()
                 .rtol(self.options.rtol)
                 .atol(self.options.atol)
-                .dense(false);
+                .dense(false)
+                .output(output);
             if let Some(h) = h0 {
                 opts = opts.h0(h);
             }
-            let mut events: Vec<Event<'_, Vec<f64>>> = if ahead_now {
+            let mut events: Vec<Event<'_, D::State>> = if ahead_now {
                 vec![
-                    Event::new(|_, x: &Vec<f64>| self.height(x))
+                    Event::new(|_, x: &D::State| height(x))
                         .direction(Direction::Falling)
                         .terminal(true),
-                    Event::new(|_, x: &Vec<f64>| self.ahead(x))
+                    Event::new(|_, x: &D::State| ahead(x))
                         .direction(Direction::Falling)
                         .terminal(true),
                 ]
             } else {
                 vec![
-                    Event::new(|_, x: &Vec<f64>| self.ahead(x))
+                    Event::new(|_, x: &D::State| ahead(x))
                         .direction(Direction::Rising)
                         .terminal(true),
                 ]
@@ -202,12 +228,12 @@ impl<D: Dynamics> Walker<D> {
             }
             let sol = sol?;
             evaluations += sol.f_calls();
-            if self.options.record {
+            if record {
                 let skip_last = sol.terminal_event().is_some();
                 let k = sol.times().len();
                 for (i, (tt, yy)) in sol.times().iter().zip(sol.states()).enumerate().skip(1) {
                     if !(skip_last && i + 1 == k) {
-                        trajectory.push((*tt, yy.clone()));
+                        trajectory.push((*tt, yy.as_slice().to_vec()));
                     }
                 }
             }
@@ -215,12 +241,14 @@ impl<D: Dynamics> Walker<D> {
             let (t_end, y_end) = sol.last();
             t = t_end;
             y = y_end.clone();
-            if self.options.record && hit.is_some() {
-                trajectory.push((t, y.clone()));
+            if record && hit.is_some() {
+                trajectory.push((t, y.as_slice().to_vec()));
             }
             h0 = Some(sol.next_step().abs()).filter(|h| *h > 0.0 && h.is_finite());
             match hit {
-                Some(0) if ahead_now => return Ok((t, y, trajectory, evaluations)),
+                Some(0) if ahead_now => {
+                    return Ok((t, y.as_slice().to_vec(), trajectory, evaluations));
+                }
                 Some(_) => ahead_now = !ahead_now,
                 None => break,
             }

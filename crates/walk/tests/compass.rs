@@ -99,7 +99,7 @@ fn jacobian_predicts_the_map_along_a_direction_it_was_not_built_from() {
     let x: Vec<f64> = PUBLISHED_FIXED_POINT.to_vec();
     let (jac, _) = map_jacobian(&walker, &x).unwrap();
     let v = [0.3, -0.5, 0.7, 0.4];
-    // A different step than the Jacobian's (1e-4 and half of it), along a diagonal
+    // A different step than the Jacobian's (ε^{1/3} = 2.7e-4 and half of it), along a diagonal
     // direction, extrapolated the same way.
     let e = 3e-4;
     let at = |s: f64| {
@@ -150,7 +150,7 @@ fn every_step_of_a_walk_passes_its_own_checks_and_converges_to_the_cycle() {
 #[test]
 fn passive_flow_conserves_energy_between_impacts() {
     // The step's trajectory: T + V constant along the single-support phase to the
-    // integration's accuracy (rtol = atol = 1e-12 over ~100 steps).
+    // integration's accuracy (rtol = atol = 2e-11, the default, over ~115 steps).
     let mut walker = GOSWAMI.walker();
     walker.options.record = true;
     let s = walker.step(&PUBLISHED_FIXED_POINT).unwrap();

@@ -72,8 +72,12 @@ impl PointMassChain {
 
 impl Dynamics for PointMassChain {
     type Error = Singular;
+    type State = Vec<f64>;
     fn dof(&self) -> usize {
         self.base.len()
+    }
+    fn to_state(&self, x: &[f64]) -> Vec<f64> {
+        x.to_vec()
     }
     fn passive_acceleration(&self, q: &[f64], dq: &[f64], ddq: &mut [f64]) -> Result<(), Singular> {
         let n = q.len();
