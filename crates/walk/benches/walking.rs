@@ -20,13 +20,6 @@ fn bench(c: &mut Criterion) {
     let mut fixed_tight = fixed.clone();
     fixed_tight.options.rtol = 1e-12;
     fixed_tight.options.atol = 1e-12;
-    let mut extra = Vec::new();
-    for tol in [1e-10, 2e-11, 1e-11] {
-        let mut w = fixed.clone();
-        w.options.rtol = tol;
-        w.options.atol = tol;
-        extra.push((tol, w));
-    }
     let guess: Vec<f64> = FIXED_POINT.iter().map(|v| 1.1 * v).collect();
     let opts = walk::CycleOptions::default();
     let mut g = c.benchmark_group("compass gait");
@@ -39,12 +32,6 @@ fn bench(c: &mut Criterion) {
     g.bench_function("one step, fixed-size route, rtol = atol = 1e-12", |b| {
         b.iter(|| fixed_tight.step(black_box(&FIXED_POINT)).expect("a step"))
     });
-    for (tol, w) in &extra {
-        g.bench_function(
-            format!("one step, fixed-size route, rtol = atol = {tol:e}"),
-            |b| b.iter(|| w.step(black_box(&FIXED_POINT)).expect("a step")),
-        );
-    }
     g.bench_function("fixed point from a 10 % guess, dynamic route", |b| {
         b.iter(|| walk::find_cycle(&dynamic, black_box(&guess), &opts).expect("a cycle"))
     });

@@ -4,7 +4,7 @@
 //! at the origin; its generalised coordinates q (n of them, in the robot file's order) are the
 //! link coordinates. The *extended* (floating-base) model frees the root: its coordinates are
 //! q_e = (q, x, y), the n link coordinates followed by the stance contact's position (x, y).
-//! The impact is computed on the extended model ([`crate::impact`]).
+//! The impact is computed on the extended model ([`crate::impact`](mod@crate::impact)).
 //!
 //! The trait works on slices so that one implementation serves robots loaded at run time;
 //! [`Dynamics::passive_acceleration`] is called once per right-hand-side evaluation and should
