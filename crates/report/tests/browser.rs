@@ -252,3 +252,48 @@ fn the_verify_report_renders_in_headless_chromium() {
     );
     assert_eq!(body_attr(&dom, "data-load-errors").as_deref(), Some("0"));
 }
+
+/// The robot paper's report (derivations/goswami-1998 through [`report::pipeline::verify_paper`])
+/// renders too: its three walking figures and every typeset claim (13, each with a MathML
+/// formula), with no load error.
+#[test]
+fn the_compass_gait_report_renders_in_headless_chromium() {
+    let Some(chromium) = find_chromium() else {
+        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
+            panic!("FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH");
+        }
+        println!("skipped: chromium not installed");
+        return;
+    };
+    let tmp = fresh_dir("goswami");
+    let dir = tmp.path().join("report");
+    let derivations = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../derivations/goswami-1998");
+    let verified = report::pipeline::verify_paper(
+        &derivations,
+        &report::pipeline::Inputs::default(),
+        &report::pipeline::Options::default(),
+    )
+    .expect("the robot pipeline runs");
+    report::atomic::write_files(&dir, &verified.files()).expect("write report");
+    let dom = dump_dom(
+        &chromium,
+        &dir.join("index.html"),
+        &tmp.path().join("chromium"),
+    );
+    assert_eq!(body_attr(&dom, "data-figures-total").as_deref(), Some("3"));
+    assert_eq!(body_attr(&dom, "data-figures-ok").as_deref(), Some("3"));
+    let maths = body_attr(&dom, "data-math-total")
+        .and_then(|t| t.parse::<usize>().ok())
+        .unwrap_or(0);
+    assert!(
+        maths >= verified.document.claims.len(),
+        "{maths} MathML elements for {} claims",
+        verified.document.claims.len()
+    );
+    assert_eq!(
+        body_attr(&dom, "data-math-ok"),
+        Some(maths.to_string()),
+        "every formula renders"
+    );
+    assert_eq!(body_attr(&dom, "data-load-errors").as_deref(), Some("0"));
+}
