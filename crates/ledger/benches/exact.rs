@@ -5,7 +5,9 @@
 //!
 //! * `exact/judge_all` uses the symbolic model derived once (`ledger::exact::model`; the
 //!   derivation has its own benchmark, `cargo bench -p model --bench symbolic`);
-//! * `exact/derive_and_judge_all` derives the base reading's model inside the timed loop too.
+//! * `exact/derive_and_judge_all` derives the base reading's model inside the timed loop too;
+//! * `exact/generate_failing` generates the correction of every claim whose printed body fails
+//!   exactly (`ledger::exact::vocabulary::generate`: in the printed vocabulary for M1 and K).
 //!
 //! `cargo bench -p ledger --bench exact -- --warm-up-time 1 --measurement-time 3`.
 
@@ -51,6 +53,29 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let model = derive(black_box(&spec)).expect("in the exact class");
             judge_all(ledger.claims(), &model, &reading)
+        })
+    });
+    let failing: Vec<(&Claim, ledger::exact::ExactVerdict)> = ledger
+        .claims()
+        .iter()
+        .filter_map(|c| {
+            let v = ledger::exact::judge(c, &c.printed, model, &reading).ok()?;
+            (v.status == Status::Fails).then_some((c, v))
+        })
+        .collect();
+    group.bench_function("generate_failing", |b| {
+        b.iter(|| {
+            failing
+                .iter()
+                .map(|(c, v)| {
+                    let five = ledger::exact::FiveLink {
+                        model,
+                        reading: &reading,
+                    };
+                    ledger::exact::vocabulary::generate(c, &five, v)
+                })
+                .filter(|g| g.vocabulary)
+                .count()
         })
     });
     group.finish();

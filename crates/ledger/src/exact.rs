@@ -34,6 +34,9 @@ use crate::check::Status;
 use crate::data::{At, Body, Claim};
 use crate::registry::{Kind, Registry};
 
+pub mod combination;
+pub mod vocabulary;
+
 /// Where the exact truths of a claims file's derived quantities come from: the paper's
 /// five-link ([`FiveLink`]) or a robot file (`crate::robot`'s exact route).
 pub trait ExactTruth {
@@ -276,6 +279,33 @@ fn entry_names<'r>(claim: &Claim, reg: &'r Registry) -> Vec<&'r str> {
     claim.target.entries.iter().map(|&q| reg.name(q)).collect()
 }
 
+/// One entry `text` (exmex) of a claim at `at` in the normal form, every derived symbol
+/// replaced by its exact truth (the binding rule of [`crate::eval`]); inputs the model does
+/// not have stay indeterminates where `exact` allows it. printed − true is then
+/// `exact.difference` of this and the target's truth.
+pub fn bind(text: &str, at: At, exact: &dyn ExactTruth) -> Result<Expr, Sampled> {
+    let reg = exact.registry();
+    let mut printed = symbolic::parse(text).map_err(Sampled::NotExact)?;
+    for s in printed.symbols() {
+        if s.is_pi() || exact.own(&s) {
+            continue;
+        }
+        let q = reg
+            .quantity(s.name())
+            .ok_or_else(|| Sampled::NoExactTruth(s.name().to_string()))?;
+        if reg.kind(q) == Kind::Input {
+            if !exact.indeterminate(s.name()) {
+                return Err(Sampled::NoExactTruth(s.name().to_string()));
+            }
+            continue;
+        }
+        printed = printed
+            .substitute(&s, &exact.truth(s.name(), at)?)
+            .map_err(Sampled::NotExact)?;
+    }
+    Ok(printed)
+}
+
 /// Judges `body` of `claim` exactly against `model` (the five-link model of `reading`'s
 /// convention) under `reading`: [`judge_with`] and [`FiveLink`].
 pub fn judge(
@@ -318,24 +348,7 @@ pub fn judge_with(
     let mut difference = Vec::with_capacity(entries.len());
     let mut truths = Vec::with_capacity(entries.len());
     for (e, target) in entries.iter().zip(&names) {
-        let mut printed = symbolic::parse(&e.text).map_err(Sampled::NotExact)?;
-        for s in printed.symbols() {
-            if s.is_pi() || exact.own(&s) {
-                continue;
-            }
-            let q = reg
-                .quantity(s.name())
-                .ok_or_else(|| Sampled::NoExactTruth(s.name().to_string()))?;
-            if reg.kind(q) == Kind::Input {
-                if !exact.indeterminate(s.name()) {
-                    return Err(Sampled::NoExactTruth(s.name().to_string()));
-                }
-                continue;
-            }
-            printed = printed
-                .substitute(&s, &exact.truth(s.name(), at)?)
-                .map_err(Sampled::NotExact)?;
-        }
+        let printed = bind(&e.text, at, exact)?;
         let t = exact.truth(target, at)?;
         difference.push(exact.difference(&printed, &t, at)?);
         truths.push(t);
@@ -387,7 +400,11 @@ pub fn joined(claim: &Claim, entries: &[Expr]) -> String {
 
 /// [`joined`] in `style`.
 pub fn joined_in(claim: &Claim, entries: &[Expr], style: &Style) -> String {
-    let text = entries_in(entries, style);
+    join(claim, &entries_in(entries, style))
+}
+
+/// Entries already written as exmex text, joined as [`joined`] joins them.
+pub fn join(claim: &Claim, text: &[String]) -> String {
     let (rows, cols) = claim.target.shape;
     if rows * cols == 1 {
         return text.join("");

@@ -168,6 +168,16 @@ pub fn body_in(body: &Body, shape: (usize, usize), names: &Names) -> Result<Math
         Body::Entries(es) => es.iter().map(|e| e.text.as_str()).collect(),
         Body::Matrix(m) => vec![m.text.as_str()],
     };
+    written_in(&texts, shape, names)
+}
+
+/// Entries as written (exmex text, typeset without normalising) with the symbols printed by
+/// `names`: one formula, or the matrix of the entries of a target of `shape`.
+pub fn written_in(
+    texts: &[&str],
+    shape: (usize, usize),
+    names: &Names,
+) -> Result<Math, symbolic::Error> {
     let shape = if texts.len() == 1 { (1, 1) } else { shape };
     let trees = texts
         .iter()

@@ -61,7 +61,9 @@ pub(crate) fn claim_results(
             .as_ref()
             .filter(|v| v.status == Status::Fails)
             .zip(style.as_ref());
-        let generated_entries = failed.map_or(Vec::new(), |(v, s)| exact::entries_in(&v.truth, s));
+        let generated = exact
+            .zip(failed)
+            .map(|(x, (v, _))| exact::vocabulary::generate(c, x, v));
         out.push(ClaimResult {
             id: c.id.clone(),
             equation: c.equation.clone(),
@@ -73,17 +75,18 @@ pub(crate) fn claim_results(
             },
             sampled_status: base.status,
             difference: failed.map(|(v, s)| exact::difference_text_in(c, &v.difference, s, reg)),
-            generated: failed.map(|(v, s)| exact::joined_in(c, &v.truth, s)),
-            generated_entries: generated_entries.clone(),
+            generated: generated.as_ref().map(|g| exact::join(c, &g.entries)),
+            generated_entries: generated.as_ref().map_or(Vec::new(), |g| g.entries.clone()),
             shape: c.target.shape,
             printed_math: typeset::body_in(&c.printed, c.target.shape, names).ok(),
             corrected_math: c
                 .corrected
                 .as_ref()
                 .and_then(|b| typeset::body_in(b, c.target.shape, names).ok()),
-            generated_math: failed.and_then(|(_, s)| {
-                typeset::generated_in(&generated_entries, c.target.shape, names, s).ok()
-            }),
+            generated_math: generated
+                .as_ref()
+                .zip(style.as_ref())
+                .and_then(|(g, s)| g.math(c.target.shape, names, s)),
             corrected_exact_status: corrected_exact,
             residual: base.residual,
             holds_under: check::minimal(&holding),

@@ -6,6 +6,7 @@
 
 use std::path::PathBuf;
 
+use ledger::exact::ExactTruth;
 use ledger::{Ledger, Method, SamplingOptions, Status};
 
 fn data_dir() -> PathBuf {
@@ -95,6 +96,12 @@ fn derived_symbols_are_bound_to_their_exact_truth() {
     let expected = &h12 * &symbolic::parse("-2*dth2^2").unwrap();
     let diff = symbolic::parse(rep.claims[1].difference.as_deref().unwrap()).unwrap();
     assert_eq!(diff, expected);
+    // The correction is generated in the claim's own terms: the sign of h12 θ̇2² restored,
+    // nothing else changed (h21 = −h12 would do as well; the printed term is corrected).
+    assert_eq!(
+        rep.claims[1].generated.as_deref(),
+        Some("h11*dth1^2 + h12*dth2^2 + h13*dth3^2 + h14*dth4^2 + h15*dth5^2")
+    );
 }
 
 #[test]
@@ -147,8 +154,11 @@ fn the_datas_exact_verdicts_agree_with_sampling() {
 }
 
 /// The hand-written `corrected` fields are tests of the generator: each correction in the
-/// exact class equals the correction generated from the model, exactly. Lists every one that
-/// does not.
+/// exact class equals the correction generated from the model, exactly. A correction
+/// generated in the printed vocabulary (derived quantities such as M_ij, ∂G_i/∂θ_j) must equal
+/// the hand-written text as an expression in those quantities, and its value must be the
+/// truth; one generated as a polynomial in the parameters must be the truth itself. Lists
+/// every one that does not.
 #[test]
 fn hand_written_corrections_equal_the_generated_ones() {
     let l = ledger::load(data_dir()).unwrap();
@@ -156,6 +166,7 @@ fn hand_written_corrections_equal_the_generated_ones() {
     let reading = gait::Reading::base();
     let model = ledger::exact::model(reading.convention).unwrap();
     let mut compared = Vec::new();
+    let mut vocabulary = Vec::new();
     let mut unequal = Vec::new();
     for (c, r) in l.claims().iter().zip(&rep.claims) {
         let Some(body) = &c.corrected else { continue };
@@ -163,19 +174,63 @@ fn hand_written_corrections_equal_the_generated_ones() {
             continue;
         };
         compared.push(c.id.clone());
-        // The generated correction, read back from the report's text (what a user sees).
-        let generated: Option<Vec<symbolic::Expr>> = r
-            .generated_entries
-            .iter()
-            .map(|e| symbolic::parse(e).ok())
-            .collect();
-        if v.status != Status::Holds || generated.as_ref() != Some(&v.truth) {
+        if v.status != Status::Holds {
             unequal.push(format!("{}: corrected − true = {:?}", c.id, v.difference));
+            continue;
+        }
+        let ledger::data::Body::Entries(hand) = body else {
+            unequal.push(format!("{}: not entries", c.id));
+            continue;
+        };
+        // The generated correction, read back from the report's text (what a user sees).
+        let parse = |t: &str| symbolic::parse(t).ok();
+        // In the printed vocabulary when every entry names a derived quantity.
+        let in_vocabulary = r.generated_entries.len() == hand.len()
+            && r.generated_entries.iter().all(|g| {
+                parse(g).is_some_and(|e| {
+                    e.symbols().iter().any(|s| {
+                        let reg = ledger::registry::Registry::five_link();
+                        reg.quantity(s.name())
+                            .is_some_and(|q| reg.kind(q) == ledger::registry::Kind::Derived)
+                    })
+                })
+            });
+        for ((g, h), truth) in r.generated_entries.iter().zip(hand).zip(&v.truth) {
+            let ok = if in_vocabulary {
+                let five = ledger::exact::FiveLink {
+                    model,
+                    reading: &reading,
+                };
+                let holds = ledger::exact::bind(g, c.at, &five)
+                    .and_then(|v| five.difference(&v, truth, c.at))
+                    .is_ok_and(|d| d.is_zero());
+                parse(g).is_some() && parse(g) == parse(&h.text) && holds
+            } else {
+                parse(g).as_ref() == Some(truth)
+            };
+            if !ok {
+                unequal.push(format!(
+                    "{}: generated {g:?}, hand-written {:?}",
+                    c.id, h.text
+                ));
+            }
+        }
+        if r.generated_entries.len() != hand.len() {
+            unequal.push(format!(
+                "{}: {} generated entries",
+                c.id,
+                r.generated_entries.len()
+            ));
+        }
+        if in_vocabulary {
+            vocabulary.push(c.id.clone());
         }
     }
     assert!(unequal.is_empty(), "hand-written ≠ generated: {unequal:#?}");
     // M14, h13 and h32 of (3), and M1 and K of (14).
     assert_eq!(compared, ["M14", "h13", "h32", "M1", "K"]);
+    // M1 and K are printed in terms of M_ij and ∂G_i/∂θ_j, and so are their corrections.
+    assert_eq!(vocabulary, ["M1", "K"]);
 }
 
 /// The exact constants of (14) against gait::reduce's numbers, at Table 1 and at perturbed
@@ -261,4 +316,30 @@ fn a_constant_of_14_is_judged_exactly_at_theta_eq() {
     let diff = symbolic::parse(bad.difference.as_deref().unwrap()).unwrap();
     assert_eq!(diff, -&m25_eq);
     assert!(!diff.is_zero());
+    // The correction in the printed vocabulary adds M25 (not M52, the same value: the
+    // lower index first), after the printed terms.
+    assert_eq!(
+        bad.generated.as_deref(),
+        Some("M15 + M35 + M45 + M55 + M25")
+    );
+    let generated_math = bad.generated_math.as_ref().expect("typeset");
+    assert!(
+        generated_math.latex.contains("M_{25}"),
+        "{}",
+        generated_math.latex
+    );
+}
+
+#[test]
+fn a_printed_combination_with_no_exact_combination_falls_back_to_the_polynomial() {
+    // M1 at θeq written with D entries (constants): no combination of D's entries is M1,
+    // so the correction is the true polynomial in the parameters.
+    let text = "[[claim]]\nid = \"odd\"\nequation = \"14\"\nat = \"theta_eq\"\ntarget = \"M1\"\nprinted = \"D11 + D22\"\n";
+    let rep = check(text);
+    let odd = &rep.claims[0];
+    assert_eq!((odd.method, odd.status), (Method::Exact, Status::Fails));
+    let generated = symbolic::parse(odd.generated.as_deref().unwrap()).unwrap();
+    let model = ledger::exact::model(model::Convention::Printed).unwrap();
+    let m1 = ledger::exact::constant_truth(model, "M1", &gait::Reading::base()).unwrap();
+    assert_eq!(generated, m1);
 }
