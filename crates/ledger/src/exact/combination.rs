@@ -118,6 +118,16 @@ struct Class {
     printed: Rational,
 }
 
+/// The unit vectors of the classes not skipped, with their indices.
+fn units(classes: &[Class], skip: impl Fn(usize) -> bool) -> Vec<(usize, Vector)> {
+    classes
+        .iter()
+        .enumerate()
+        .filter(|(c, _)| !skip(*c))
+        .map(|(c, class)| (c, class.unit.clone()))
+        .collect()
+}
+
 /// Rational coefficients x with Σ x_k `columns`\[k\] = `target` exactly, changing as few of
 /// `printed` as the module's rule finds (see the module docs; the column order is the order
 /// of preference for the coefficient to change). `None` if `target` is not a rational
@@ -143,20 +153,12 @@ pub fn closest(columns: &[Expr], printed: &[Rational], target: &Expr) -> Option<
         classes[c].members.push((k, lambda));
     }
     let target = vector(target);
-    let units = |skip: &dyn Fn(usize) -> bool| {
-        classes
-            .iter()
-            .enumerate()
-            .filter(|(c, _)| !skip(*c))
-            .map(|(c, class)| (c, class.unit.clone()))
-            .collect::<Vec<_>>()
-    };
-    let (all, independent) = Basis::of(units(&|_| false));
+    let (all, independent) = Basis::of(units(&classes, |_| false));
     let sums: Combination = if independent {
         all.solve(&target)?
     } else {
         all.solve(&target)?;
-        greedy(&classes, &target, &units)
+        greedy(&classes, &target)
     };
     let mut x = printed.to_vec();
     for (c, class) in classes.iter().enumerate() {
@@ -177,11 +179,7 @@ pub fn closest(columns: &[Expr], printed: &[Rational], target: &Expr) -> Option<
 
 /// The combined coefficients when the classes are dependent: the printed ones kept greedily
 /// (see the module docs), the others from the basic solution over the classes not kept.
-fn greedy(
-    classes: &[Class],
-    target: &Vector,
-    units: &dyn Fn(&dyn Fn(usize) -> bool) -> Vec<(usize, Vector)>,
-) -> Combination {
+fn greedy(classes: &[Class], target: &Vector) -> Combination {
     let (with, without): (Vec<usize>, Vec<usize>) =
         (0..classes.len()).partition(|&c| !classes[c].printed.is_zero());
     let order = with.into_iter().chain(without.into_iter().rev());
@@ -191,7 +189,7 @@ fn greedy(
         for (_, class) in classes.iter().enumerate().filter(|(c, _)| kept[*c]) {
             axpy(&mut rhs, &-class.printed.clone(), &class.unit);
         }
-        Basis::of(units(&|c| kept[c])).0.solve(&rhs)
+        Basis::of(units(classes, |c| kept[c])).0.solve(&rhs)
     };
     for c in order {
         kept[c] = true;
