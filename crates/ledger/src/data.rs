@@ -566,25 +566,35 @@ fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) {
     }
 }
 
+/// Moves every claim for which `refused` gives a message into the errors (in claim order).
+pub(crate) fn refuse(l: &mut Loaded, refused: impl Fn(&Claim) -> Option<String>) {
+    let mut kept = Vec::with_capacity(l.claims.len());
+    for c in std::mem::take(&mut l.claims) {
+        match refused(&c) {
+            None => kept.push(c),
+            Some(message) => l.errors.push(ClaimError {
+                file: c.file.display().to_string(),
+                line: c.line,
+                id: c.id.clone(),
+                message,
+            }),
+        }
+    }
+    l.claims = kept;
+}
+
 /// Moves claims whose `torque_from` names no loaded claim into the errors.
 fn check_references(l: &mut Loaded) {
     let ids: Vec<String> = l.claims.iter().map(|c| c.id.clone()).collect();
-    let (ok, bad): (Vec<Claim>, Vec<Claim>) = std::mem::take(&mut l.claims)
-        .into_iter()
-        .partition(|c| c.torque_from.as_ref().is_none_or(|t| ids.contains(t)));
-    l.claims = ok;
-    for c in bad {
-        l.errors.push(ClaimError {
-            file: c.file.display().to_string(),
-            line: c.line,
-            id: c.id.clone(),
-            message: format!(
-                "torque_from: no claim `{}`",
-                c.torque_from.unwrap_or_default()
-            ),
-        });
-    }
+    refuse(l, |c| {
+        let t = c.torque_from.as_ref()?;
+        (!ids.contains(t)).then(|| format!("torque_from: no claim `{t}`"))
+    });
 }
+
+/// The message for a claim at heel strike where the robot has no `[walking]` table.
+pub(crate) const HEEL_STRIKE_NEEDS_WALKING: &str =
+    "at = \"heel_strike\" needs a robot file with a [walking] table";
 
 /// The file of a paper's folder that names its robot file; not a claims file.
 pub const PAPER_FILE: &str = "paper.toml";

@@ -57,6 +57,13 @@ pub trait ExactTruth {
     fn style(&self) -> Style;
 }
 
+/// Whether `s` is a parameter, coordinate or velocity of `model`.
+pub fn is_model_symbol(model: &SymbolicModel, s: &Symbol) -> bool {
+    model.parameters.iter().any(|(p, _)| p == s)
+        || model.coordinates.contains(s)
+        || model.velocities.contains(s)
+}
+
 /// The exact truth of the paper's five-link in one reading (`derivations/arous-boubaker-2014`).
 pub struct FiveLink<'a> {
     /// The symbolic model of the reading's convention.
@@ -70,10 +77,7 @@ impl ExactTruth for FiveLink<'_> {
         Registry::five_link()
     }
     fn own(&self, s: &Symbol) -> bool {
-        let m = self.model;
-        m.parameters.iter().any(|(p, _)| p == s)
-            || m.coordinates.contains(s)
-            || m.velocities.contains(s)
+        is_model_symbol(self.model, s)
     }
     fn indeterminate(&self, name: &str) -> bool {
         // An input the model does not have (α, T, the gains, ...): an independent

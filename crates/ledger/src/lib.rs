@@ -73,16 +73,9 @@ impl Ledger {
 
     fn from_loaded(mut l: data::Loaded) -> Ledger {
         // Heel strike is a robot file's (`[walking]`); the five-link's truth has no such points.
-        let (ok, bad): (Vec<Claim>, Vec<Claim>) = std::mem::take(&mut l.claims)
-            .into_iter()
-            .partition(|c| c.at != At::HeelStrike);
-        l.claims = ok;
-        l.errors.extend(bad.into_iter().map(|c| ClaimError {
-            file: c.file.display().to_string(),
-            line: c.line,
-            id: c.id,
-            message: "at = \"heel_strike\" needs a robot file with a [walking] table".into(),
-        }));
+        data::refuse(&mut l, |c| {
+            (c.at == At::HeelStrike).then(|| data::HEEL_STRIKE_NEEDS_WALKING.to_string())
+        });
         let defs = Definitions::build(&l.claims, Registry::five_link());
         Ledger {
             claims: l.claims,

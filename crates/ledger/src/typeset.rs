@@ -17,11 +17,13 @@ pub struct Math {
     pub mathml: String,
 }
 
-fn sub(base: &str, index: &str) -> String {
+/// MathML `base` with subscript `index` (both markup).
+pub(crate) fn sub(base: &str, index: &str) -> String {
     format!("<msub>{base}<mrow>{index}</mrow></msub>")
 }
 
-fn dotted(base: &str, dots: usize) -> String {
+/// MathML `base` with `dots` (0, 1 or 2) dots above: a velocity, an acceleration.
+pub(crate) fn dotted(base: &str, dots: usize) -> String {
     let accent = ["", "˙", "¨"][dots];
     if dots == 0 {
         base.to_string()

@@ -74,10 +74,7 @@ impl ExactTruth for RobotExact<'_> {
         &self.vocabulary.registry
     }
     fn own(&self, s: &Symbol) -> bool {
-        let m = self.model;
-        m.parameters.iter().any(|(p, _)| p == s)
-            || m.coordinates.contains(s)
-            || m.velocities.contains(s)
+        crate::exact::is_model_symbol(self.model, s)
     }
     fn indeterminate(&self, _name: &str) -> bool {
         // The only inputs that are not the model's own symbols are the accelerations, which

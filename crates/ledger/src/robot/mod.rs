@@ -115,27 +115,16 @@ impl RobotLedger {
     ) -> Result<RobotLedger, LedgerError> {
         let robot = || spec.name.clone();
         // Claims at θeq belong to the five-link paper; heel strike needs `[walking]`.
-        let (ok, bad): (Vec<Claim>, Vec<Claim>) = std::mem::take(&mut loaded.claims)
-            .into_iter()
-            .partition(|c| match c.at {
-                At::Random => true,
-                At::HeelStrike => spec.walking.is_some(),
-                At::ThetaEq => false,
-            });
-        loaded.claims = ok;
-        for c in bad {
-            loaded.errors.push(ClaimError {
-                file: c.file.display().to_string(),
-                line: c.line,
-                id: c.id.clone(),
-                message: match c.at {
-                    At::ThetaEq => {
-                        "at = \"theta_eq\" is the five-link paper's; a robot file's claims are at \"random\" or \"heel_strike\"".into()
-                    }
-                    _ => "at = \"heel_strike\" needs a robot file with a [walking] table".into(),
-                },
-            });
+        data::refuse(&mut loaded, |c| {
+            match c.at {
+            At::Random => None,
+            At::HeelStrike if spec.walking.is_some() => None,
+            At::HeelStrike => Some(data::HEEL_STRIKE_NEEDS_WALKING.to_string()),
+            At::ThetaEq => Some(
+                "at = \"theta_eq\" is the five-link paper's; a robot file's claims are at \"random\" or \"heel_strike\"".into(),
+            ),
         }
+        });
         let model = model::symbolic::derive(spec).map_err(|source| RobotError::Symbolic {
             robot: robot(),
             source,

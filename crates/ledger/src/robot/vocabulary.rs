@@ -31,6 +31,7 @@ use std::collections::HashMap;
 use model::spec::RobotSpec;
 
 use crate::registry::{Kind, Registry};
+use crate::typeset::{dotted, sub};
 
 /// Why a robot file's vocabulary cannot be built.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -356,18 +357,6 @@ pub fn build(spec: &RobotSpec) -> Result<Vocabulary, VocabularyError> {
     })
 }
 
-fn msub(base: &str, index: &str) -> String {
-    format!("<msub>{base}<mrow>{index}</mrow></msub>")
-}
-
-fn dotted(base: &str, dots: usize) -> String {
-    match dots {
-        0 => base.to_string(),
-        1 => format!("<mover accent=\"true\">{base}<mo>˙</mo></mover>"),
-        _ => format!("<mover accent=\"true\">{base}<mo>¨</mo></mover>"),
-    }
-}
-
 /// How a robot file's symbols are typeset: a coordinate `th<index>` as θ with that index
 /// (`ths` θs, `thns` θns; `dths` θ̇s, `ddths` θ̈s), `dG<i>_d<coordinate>` as ∂G_i/∂q, and a
 /// parameter of the form lowercase-then-uppercase as a subscripted letter (`mH` m_H); every
@@ -400,14 +389,14 @@ pub fn names(spec: &RobotSpec) -> symbolic::print::Names {
                 &format!("{prefix}{c}"),
                 &format!("{text}{index}"),
                 &format!("{latex}_{{{index}}}"),
-                &msub(&dotted(theta, dots), &format!("<mi>{index}</mi>")),
+                &sub(&dotted(theta, dots), &format!("<mi>{index}</mi>")),
             );
         }
         coordinate_math.push((
             c.to_string(),
             format!("θ{index}"),
             format!("\\theta_{{{index}}}"),
-            msub(theta, &format!("<mi>{index}</mi>")),
+            sub(theta, &format!("<mi>{index}</mi>")),
         ));
     }
     for i in 1..=spec.dof() {
@@ -418,7 +407,7 @@ pub fn names(spec: &RobotSpec) -> symbolic::print::Names {
                 &format!("\\frac{{\\partial G_{{{i}}}}}{{\\partial {latex}}}"),
                 &format!(
                     "<mfrac><mrow><mo>∂</mo>{}</mrow><mrow><mo>∂</mo>{mathml}</mrow></mfrac>",
-                    msub("<mi>G</mi>", &format!("<mn>{i}</mn>"))
+                    sub("<mi>G</mi>", &format!("<mn>{i}</mn>"))
                 ),
             );
         }
@@ -434,7 +423,7 @@ pub fn names(spec: &RobotSpec) -> symbolic::print::Names {
                 &p.name,
                 &format!("{base}{index}"),
                 &format!("{base}_{{{index}}}"),
-                &msub(&format!("<mi>{base}</mi>"), &format!("<mi>{index}</mi>")),
+                &sub(&format!("<mi>{base}</mi>"), &format!("<mi>{index}</mi>")),
             );
         }
     }
