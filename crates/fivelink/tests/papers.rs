@@ -161,6 +161,21 @@ fn inputs_a_checker_does_not_take_are_input_errors() {
         ),
         "--robot",
     );
+    // A folder of paper folders stands for all of them: --robot then names no one paper.
+    let root = repo().join("derivations");
+    assert_input_error(
+        &fivelink(
+            &[
+                "verify",
+                "--derivations",
+                root.to_str().unwrap(),
+                "--robot",
+                robot.to_str().unwrap(),
+            ],
+            dir,
+        ),
+        "--robot: applies to one paper",
+    );
     // --robot and --baseline name one paper's inputs: they need --derivations.
     let o = fivelink(&["verify", "--robot", robot.to_str().unwrap()], dir);
     assert_eq!(o.status.code(), Some(2));

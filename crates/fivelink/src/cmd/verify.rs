@@ -32,8 +32,9 @@ pub struct VerifyArgs {
     /// Baseline file (default OUT/<paper>/baseline.json); only with --derivations.
     #[arg(long, value_name = "FILE", requires = "derivations")]
     pub baseline: Option<PathBuf>,
-    /// One paper's folder of claims (default: every folder of derivations/ in the current
-    /// directory, else of the source tree this binary was built from).
+    /// One paper's folder of claims, or a folder of paper folders (default: every folder of
+    /// derivations/ in the current directory, else of the source tree this binary was built
+    /// from).
     #[arg(long, value_name = "DIR")]
     pub derivations: Option<PathBuf>,
     /// A robot file replacing the one the paper's paper.toml names; only with --derivations.
@@ -70,6 +71,22 @@ pub fn paper_dirs(arg: Option<&Path>) -> Result<Vec<PathBuf>, CliError> {
                 p.display()
             )));
         }
+        // A folder of paper folders (`--derivations derivations`) stands for all of them.
+        let has_toml = |d: &Path| {
+            std::fs::read_dir(d).is_ok_and(|mut it| {
+                it.any(|e| e.is_ok_and(|e| e.path().extension().is_some_and(|x| x == "toml")))
+            })
+        };
+        if !has_toml(p) {
+            let papers: Vec<PathBuf> = ledger::paper::folders(p)
+                .map_err(|e| CliError::Input(one_line(&e.to_string())))?
+                .into_iter()
+                .filter(|d| has_toml(d))
+                .collect();
+            if !papers.is_empty() {
+                return Ok(papers);
+            }
+        }
         return Ok(vec![p.to_path_buf()]);
     }
     let root = derivations_root()?;
@@ -100,6 +117,24 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
         .iter()
         .map(|d| ledger::paper::load(d).map_err(|e| CliError::Input(one_line(&e.to_string()))))
         .collect::<Result<Vec<_>, _>>()?;
+    if papers.len() > 1 {
+        for (given, flag) in [
+            (args.robot.is_some(), "--robot"),
+            (args.baseline.is_some(), "--baseline"),
+        ] {
+            if given {
+                return Err(CliError::Input(format!(
+                    "{flag}: applies to one paper; --derivations names {} ({})",
+                    papers.len(),
+                    papers
+                        .iter()
+                        .map(|p| p.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        }
+    }
     let five_link = |p: &ledger::paper::Paper| p.checker == ledger::paper::Checker::FiveLinkGait;
     if args.case.is_some() && !papers.iter().any(five_link) {
         return Err(CliError::Input(format!(
