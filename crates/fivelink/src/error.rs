@@ -82,7 +82,6 @@ pub fn pipeline_error(e: report::pipeline::Error) -> CliError {
     use report::pipeline::Error as P;
     match e {
         P::Claims(e) => CliError::Input(one_line(&e.to_string())),
-        P::Paper(e) => CliError::Input(one_line(&e.to_string())),
         P::RobotFile(e) => CliError::Input(one_line(&e.to_string())),
         P::Robot(e) => CliError::Input(e.to_string()),
         P::Gait(e) => gait_error(e),

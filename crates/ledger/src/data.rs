@@ -175,6 +175,17 @@ pub enum LedgerError {
         /// The directory.
         dir: String,
     },
+    /// A key of a folder's `paper.toml` has a value its checker cannot use
+    /// ([`crate::paper`]).
+    #[error("{file}: {key}: {message}")]
+    Paper {
+        /// The file.
+        file: String,
+        /// The key.
+        key: String,
+        /// What was expected.
+        message: String,
+    },
     /// A robot file's claims cannot be checked (its vocabulary, model or truth).
     #[error(transparent)]
     Robot(#[from] crate::robot::RobotError),

@@ -20,12 +20,17 @@
 //! * `checker = "robot"`: the claims use the vocabulary of the robot file (`robot`) and are
 //!   judged against its model.
 //!
+//! Errors are [`LedgerError`]s: `Io` and `Toml` as for the claims files, `Paper` for a key
+//! whose value the checker cannot use.
+//!
 //! A folder without `paper.toml` is read as `checker = "five-link gait"` titled by its name,
 //! so that a folder of five-link claims written before this file existed keeps working.
 
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+
+use crate::data::LedgerError;
 
 /// The name of the file this module reads; the claims loaders skip it.
 pub use crate::data::PAPER_FILE;
@@ -68,38 +73,6 @@ pub struct CycleReference {
     pub source: String,
 }
 
-/// Why `paper.toml` cannot be used.
-#[derive(Debug, thiserror::Error)]
-pub enum PaperError {
-    /// The folder or the file cannot be read.
-    #[error("cannot read {path}: {source}")]
-    Io {
-        /// The path.
-        path: String,
-        /// The cause.
-        #[source]
-        source: std::io::Error,
-    },
-    /// Not valid TOML, an unknown key, or a key of the wrong type.
-    #[error("{file}: {message}")]
-    Toml {
-        /// The file.
-        file: String,
-        /// The parser's message (with the key, line and column).
-        message: String,
-    },
-    /// A key has a value the checker cannot use.
-    #[error("{file}: {key}: {message}")]
-    Value {
-        /// The file.
-        file: String,
-        /// The key.
-        key: String,
-        /// What was expected.
-        message: String,
-    },
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawPaper {
@@ -119,13 +92,13 @@ struct RawCycle {
 }
 
 /// Reads `dir/paper.toml` (see the module docs).
-pub fn load(dir: &Path) -> Result<Paper, PaperError> {
+pub fn load(dir: &Path) -> Result<Paper, LedgerError> {
     let name = dir.file_name().map_or_else(
         || dir.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
     );
     if !dir.is_dir() {
-        return Err(PaperError::Io {
+        return Err(LedgerError::Io {
             path: dir.display().to_string(),
             source: std::io::Error::new(std::io::ErrorKind::NotFound, "not a directory"),
         });
@@ -139,7 +112,7 @@ pub fn load(dir: &Path) -> Result<Paper, PaperError> {
             cycle: None,
         });
     }
-    let text = std::fs::read_to_string(&file).map_err(|source| PaperError::Io {
+    let text = std::fs::read_to_string(&file).map_err(|source| LedgerError::Io {
         path: file.display().to_string(),
         source,
     })?;
@@ -147,16 +120,16 @@ pub fn load(dir: &Path) -> Result<Paper, PaperError> {
 }
 
 /// Parses the text of a `paper.toml` at `file` for the folder called `name`.
-pub fn parse(text: &str, file: &Path, name: String) -> Result<Paper, PaperError> {
+pub fn parse(text: &str, file: &Path, name: String) -> Result<Paper, LedgerError> {
     let shown = file.display().to_string();
-    let raw: RawPaper = toml::from_str(text).map_err(|e| PaperError::Toml {
+    let raw: RawPaper = toml::from_str(text).map_err(|e| LedgerError::Toml {
         file: shown.clone(),
         message: e.message().to_string()
             + &e.span()
                 .map(|s| format!(" (line {})", text[..s.start].matches('\n').count() + 1))
                 .unwrap_or_default(),
     })?;
-    let value = |key: &str, message: String| PaperError::Value {
+    let value = |key: &str, message: String| LedgerError::Paper {
         file: shown.clone(),
         key: key.to_string(),
         message,
@@ -230,8 +203,8 @@ pub fn parse(text: &str, file: &Path, name: String) -> Result<Paper, PaperError>
 }
 
 /// The derivation folders under `root` (every sub-folder, sorted by name).
-pub fn folders(root: &Path) -> Result<Vec<PathBuf>, PaperError> {
-    let io = |source| PaperError::Io {
+pub fn folders(root: &Path) -> Result<Vec<PathBuf>, LedgerError> {
+    let io = |source| LedgerError::Io {
         path: root.display().to_string(),
         source,
     };
@@ -248,7 +221,7 @@ pub fn folders(root: &Path) -> Result<Vec<PathBuf>, PaperError> {
 mod tests {
     use super::*;
 
-    fn parse_text(text: &str) -> Result<Paper, PaperError> {
+    fn parse_text(text: &str) -> Result<Paper, LedgerError> {
         parse(text, Path::new("d/x/paper.toml"), "x".into())
     }
 

@@ -29,6 +29,21 @@ fn find_chromium() -> Option<PathBuf> {
     None
 }
 
+/// Chromium, or `None` after saying the test is skipped — unless `FIVELINK_REQUIRE_BROWSER=1`
+/// (CI), where a missing browser fails the test instead of skipping it.
+fn chromium_or_skip() -> Option<PathBuf> {
+    let found = find_chromium();
+    if found.is_none() {
+        assert!(
+            std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() != Ok("1"),
+            "FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH \
+             (install the Debian package `chromium`, or set FIVELINK_CHROMIUM)"
+        );
+        println!("skipped: chromium not installed");
+    }
+    found
+}
+
 /// A fresh, empty directory, removed with its contents when the guard drops.
 fn fresh_dir(name: &str) -> tempfile::TempDir {
     tempfile::Builder::new()
@@ -92,14 +107,7 @@ fn body_attr(dom: &str, attr: &str) -> Option<String> {
 
 #[test]
 fn every_figure_renders_in_headless_chromium() {
-    let Some(chromium) = find_chromium() else {
-        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
-            panic!(
-                "FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH \
-                 (install the Debian package `chromium`, or set FIVELINK_CHROMIUM)"
-            );
-        }
-        println!("skipped: chromium not installed");
+    let Some(chromium) = chromium_or_skip() else {
         return;
     };
     let tmp = fresh_dir("report");
@@ -181,11 +189,7 @@ fn every_figure_renders_in_headless_chromium() {
 /// and every figure of the report renders with no load error.
 #[test]
 fn the_verify_report_renders_in_headless_chromium() {
-    let Some(chromium) = find_chromium() else {
-        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
-            panic!("FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH");
-        }
-        println!("skipped: chromium not installed");
+    let Some(chromium) = chromium_or_skip() else {
         return;
     };
     let tmp = fresh_dir("verify");
@@ -258,11 +262,7 @@ fn the_verify_report_renders_in_headless_chromium() {
 /// formula), with no load error.
 #[test]
 fn the_compass_gait_report_renders_in_headless_chromium() {
-    let Some(chromium) = find_chromium() else {
-        if std::env::var("FIVELINK_REQUIRE_BROWSER").as_deref() == Ok("1") {
-            panic!("FIVELINK_REQUIRE_BROWSER=1 but no chromium or chromium-browser on PATH");
-        }
-        println!("skipped: chromium not installed");
+    let Some(chromium) = chromium_or_skip() else {
         return;
     };
     let tmp = fresh_dir("goswami");

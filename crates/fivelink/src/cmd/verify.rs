@@ -101,6 +101,15 @@ pub fn paper_dirs(arg: Option<&Path>) -> Result<Vec<PathBuf>, CliError> {
     Ok(dirs)
 }
 
+/// The papers' folder names, for messages.
+fn names(papers: &[ledger::paper::Paper]) -> String {
+    papers
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// A paper's folder name, which names its report folder.
 fn folder_name(dir: &Path) -> String {
     dir.file_name()
@@ -126,11 +135,7 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
                 return Err(CliError::Input(format!(
                     "{flag}: applies to one paper; --derivations names {} ({})",
                     papers.len(),
-                    papers
-                        .iter()
-                        .map(|p| p.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    names(&papers)
                 )));
             }
         }
@@ -139,11 +144,7 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
     if args.case.is_some() && !papers.iter().any(five_link) {
         return Err(CliError::Input(format!(
             "--case: {} is checked on a robot file, not on a five-link case",
-            papers
-                .iter()
-                .map(|p| p.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
+            names(&papers)
         )));
     }
     if args.robot.is_some()

@@ -47,9 +47,6 @@ pub enum Error {
     /// The claims folder cannot be read or parsed.
     #[error("{0}")]
     Claims(#[from] ledger::LedgerError),
-    /// The folder's `paper.toml` cannot be used.
-    #[error("{0}")]
-    Paper(#[from] ledger::paper::PaperError),
     /// The robot file of a robot derivation cannot be used.
     #[error("{0}")]
     RobotFile(#[from] model::robot_file::RobotFileError),
