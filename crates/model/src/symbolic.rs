@@ -1,6 +1,6 @@
 //! The model of any [`RobotSpec`], derived exactly in the robot file's own symbols.
 //!
-//! [`derive`] builds, in the `symbolic` crate's normal form (polynomials in the parameters and
+//! [`derive()`] builds, in the `symbolic` crate's normal form (polynomials in the parameters and
 //! velocities with exact rational coefficients, times sines and cosines of integer
 //! combinations of the coordinates):
 //!

@@ -52,7 +52,7 @@ pub struct RhsArgs {
     /// or @FILE (rows on lines).
     #[arg(long, allow_hyphen_values = true)]
     pub mass: Option<String>,
-    /// An event "EXPR[:DIR[:terminal]]", DIR −1 falling, 0 either, 1 rising; repeatable.
+    /// An event `EXPR[:DIR[:terminal]]`, DIR −1 falling, 0 either, 1 rising; repeatable.
     #[arg(long, allow_hyphen_values = true)]
     pub event: Vec<String>,
 }

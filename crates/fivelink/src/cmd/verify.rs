@@ -29,7 +29,7 @@ pub struct VerifyArgs {
     /// Rewrite each paper's baseline from this run (the only way it changes).
     #[arg(long, conflicts_with = "check")]
     pub bless: bool,
-    /// Baseline file (default OUT/<paper>/baseline.json); only with --derivations.
+    /// Baseline file (default `OUT/<paper>/baseline.json`); only with --derivations.
     #[arg(long, value_name = "FILE", requires = "derivations")]
     pub baseline: Option<PathBuf>,
     /// One paper's folder of claims, or a folder of paper folders (default: every folder of

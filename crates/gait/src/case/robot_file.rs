@@ -11,7 +11,7 @@
 //!
 //! Its parameters become the case's `robot.*` values. The file measures a centre of mass from a
 //! link's proximal joint; the case, as Table 1, from the joint farther from the hip, so for the
-//! swing links k = l − com (see [`farther_distance`]).
+//! swing links k = l − com (see `farther_distance`).
 
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! The case file's schema, written once: one serde-derived struct per table. Reading a file is
 //! `toml` + `serde_path_to_error` (so an error carries its key, `robot.mass[2]`) + the value
-//! readers of [`super::value`]; the allowed keys in "unknown key" messages are read off the
-//! derived structs themselves ([`keys`]).
+//! readers of `super::value`; the allowed keys in "unknown key" messages are read off the
+//! derived structs themselves (`keys`).
 
 use std::fmt;
 use std::str::FromStr;

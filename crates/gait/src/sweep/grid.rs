@@ -9,7 +9,7 @@ pub const MAX_POINTS: usize = 1_000_000;
 /// (`n = 1` gives `start` only).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vary {
-    /// The case key, e.g. `gait.period` or `robot.mass[3]` (see [`gait::Case::set`]).
+    /// The case key, e.g. `gait.period` or `robot.mass[3]` (see [`crate::Case::set`]).
     pub name: String,
     /// First value.
     pub start: f64,

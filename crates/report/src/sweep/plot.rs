@@ -43,7 +43,7 @@ fn ascending(v: &Vary) -> (Vec<f64>, impl Fn(usize) -> usize) {
     (values, move |i: usize| if reversed { n - 1 - i } else { i })
 }
 
-/// The figure of `metric` over the grid (results in grid order, as [`super::run`] returns).
+/// The figure of `metric` over the grid (results in grid order, as `gait::sweep::run` returns).
 pub fn figure(grid: &Grid, metric: Metric, results: &[PointResult]) -> Result<Figure, FigureError> {
     // A point whose run failed is drawn as failed even if the metric itself was computed
     // (e.g. the closed-form foot height of a point whose closed loop did not integrate).
