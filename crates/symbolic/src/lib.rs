@@ -6,6 +6,7 @@ mod monomial;
 mod parse;
 pub mod print;
 mod symbol;
+mod token;
 mod trig;
 pub mod typeset;
 

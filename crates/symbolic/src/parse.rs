@@ -2,7 +2,8 @@
 //! normal form.
 //!
 //! exmex itself evaluates and differentiates, but it keeps no tree one could walk and knows
-//! no exact arithmetic, so this small precedence-climbing parser is written here. It follows
+//! no exact arithmetic, so this small precedence-climbing parser is written here (its tokens
+//! and operator priorities are shared with [`crate::typeset`] in `token.rs`). It follows
 //! exmex's grammar where the two meet: binary `+ - * / ^` with exmex's priorities
 //! (`^` > `/` > `*` > `-` > `+`, equal priorities from the left), prefix operators (`-`, `+`,
 //! functions) binding tighter than any binary operator (so `-x^2` is (−x)², as in exmex),
@@ -15,11 +16,11 @@
 //! powers of non-constants, powers above [`MAX_POWER`], sin/cos of anything but an integer
 //! combination of symbols plus a multiple of π/2.
 
-use num_bigint::BigInt;
 use num_traits::{Signed, ToPrimitive, Zero};
 
 use crate::error::Error;
-use crate::expr::{Expr, Rational};
+use crate::expr::Expr;
+use crate::token::{Cursor, Grammar, Tok, expr, read, syntax};
 
 /// The largest exponent `^` accepts (a bound, so that no input can make the parser run for
 /// ever: x^64 of a three-term sum is already ~2000 terms).
@@ -44,267 +45,40 @@ const OTHER_FUNCTIONS: [&str; 25] = [
 /// # Ok::<(), symbolic::Error>(())
 /// ```
 pub fn parse(text: &str) -> Result<Expr, Error> {
-    let tokens = tokenize(text)?;
-    let mut p = Parser { tokens, pos: 0 };
-    let e = p.expr(0)?;
-    match p.tokens.get(p.pos) {
-        None => Ok(e),
-        Some(t) => Err(syntax(t.at, "expected an operator or the end")),
-    }
+    read(NormalForm, text)
 }
 
-/// A token of the exmex syntax (shared with [`crate::typeset`]).
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) enum Tok {
-    Num(Rational),
-    Ident(String),
-    Op(char),
-    Open,
-    Close,
-    /// `[`, `]`, `,` or `;` (the ledger's matrix blocks; never part of an exact expression).
-    Punct(char),
-}
+/// The normal form's grammar: each operand and operator evaluated as it is read.
+struct NormalForm;
 
-#[derive(Clone, Debug)]
-pub(crate) struct Token {
-    pub(crate) tok: Tok,
-    /// 0-based character position.
-    pub(crate) at: usize,
-    /// The source text of the token (a number as written: `3.255`).
-    pub(crate) text: String,
-}
+impl Grammar for NormalForm {
+    type Node = Expr;
 
-pub(crate) fn syntax(at: usize, message: &str) -> Error {
-    Error::Syntax {
-        at,
-        message: message.to_string(),
-    }
-}
-
-fn is_ident_start(c: char) -> bool {
-    c.is_ascii_alphabetic() || c == '_' || ('α'..='ω').contains(&c) || ('Α'..='Ω').contains(&c)
-}
-
-fn is_ident_char(c: char) -> bool {
-    is_ident_start(c) || c.is_ascii_digit()
-}
-
-pub(crate) fn tokenize(text: &str) -> Result<Vec<Token>, Error> {
-    let chars: Vec<char> = text.chars().collect();
-    let mut out: Vec<Token> = Vec::new();
-    let mut i = 0;
-    while i < chars.len() {
-        let before = out.len();
-        let start = i;
-        tokenize_one(&chars, &mut i, &mut out)?;
-        if out.len() > before
-            && let Some(t) = out.last_mut()
-        {
-            t.text = chars[start..i].iter().collect();
-        }
-    }
-    Ok(out)
-}
-
-/// Reads one token (or one whitespace character) at `chars[*i..]`.
-fn tokenize_one(chars: &[char], pos: &mut usize, out: &mut Vec<Token>) -> Result<(), Error> {
-    // The source text is filled in by `tokenize`, which knows where the token ends.
-    let text = String::new();
-    let mut i = *pos;
-    {
-        let c = chars[i];
-        let at = i;
-        if c.is_whitespace() {
-            i += 1;
-        } else if c.is_ascii_digit() || c == '.' {
-            let (value, next) = number(chars, i)?;
-            out.push(Token {
-                tok: Tok::Num(value),
-                at,
-                text: text.clone(),
-            });
-            i = next;
-        } else if is_ident_start(c) {
-            let start = i;
-            while i < chars.len() && is_ident_char(chars[i]) {
-                i += 1;
-            }
-            out.push(Token {
-                tok: Tok::Ident(chars[start..i].iter().collect()),
-                at,
-                text: text.clone(),
-            });
-        } else if c == '{' {
-            let close = chars[i..]
-                .iter()
-                .position(|&d| d == '}')
-                .ok_or_else(|| syntax(at, "`{` without `}`"))?;
-            let name: String = chars[i + 1..i + close].iter().collect();
-            if name.is_empty() {
-                return Err(syntax(at, "empty `{}`"));
-            }
-            out.push(Token {
-                tok: Tok::Ident(name),
-                at,
-                text: text.clone(),
-            });
-            i += close + 1;
-        } else if "+-*/^".contains(c) {
-            out.push(Token {
-                tok: Tok::Op(c),
-                at,
-                text: text.clone(),
-            });
-            i += 1;
-        } else if c == '(' {
-            out.push(Token {
-                tok: Tok::Open,
-                at,
-                text: text.clone(),
-            });
-            i += 1;
-        } else if c == ')' {
-            out.push(Token {
-                tok: Tok::Close,
-                at,
-                text: text.clone(),
-            });
-            i += 1;
-        } else if "[],;".contains(c) {
-            out.push(Token {
-                tok: Tok::Punct(c),
-                at,
-                text,
-            });
-            i += 1;
-        } else {
-            return Err(syntax(at, &format!("unexpected `{c}`")));
-        }
-    }
-    *pos = i;
-    Ok(())
-}
-
-/// A decimal number at `chars[start..]`: digits, at most one dot, an optional exponent.
-fn number(chars: &[char], start: usize) -> Result<(Rational, usize), Error> {
-    let mut i = start;
-    let mut digits = String::new();
-    let mut scale = 0i64; // digits after the dot
-    let mut dot = false;
-    while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
-        if chars[i] == '.' {
-            if dot {
-                return Err(syntax(i, "a second `.` in a number"));
-            }
-            dot = true;
-        } else {
-            digits.push(chars[i]);
-            if dot {
-                scale += 1;
-            }
-        }
-        i += 1;
-    }
-    if digits.is_empty() {
-        return Err(syntax(start, "a `.` without digits"));
-    }
-    let mut exponent = 0i64;
-    if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
-        let mut j = i + 1;
-        let negative = j < chars.len() && chars[j] == '-';
-        if j < chars.len() && (chars[j] == '-' || chars[j] == '+') {
-            j += 1;
-        }
-        let first = j;
-        while j < chars.len() && chars[j].is_ascii_digit() {
-            j += 1;
-        }
-        if j > first {
-            let text: String = chars[first..j].iter().collect();
-            let e: i64 = text
-                .parse()
-                .ok()
-                .filter(|e: &i64| *e <= 400)
-                .ok_or_else(|| syntax(i, "an exponent beyond ±400"))?;
-            exponent = if negative { -e } else { e };
-            i = j;
-        }
-    }
-    let mantissa: BigInt = digits.parse().expect("ASCII digits");
-    let shift = exponent - scale;
-    let ten = BigInt::from(10);
-    let value = if shift >= 0 {
-        Rational::from_integer(mantissa * num_traits::pow(ten, shift as usize))
-    } else {
-        Rational::new(mantissa, num_traits::pow(ten, (-shift) as usize))
-    };
-    Ok((value, i))
-}
-
-struct Parser {
-    tokens: Vec<Token>,
-    pos: usize,
-}
-
-/// exmex's binary priorities (`FloatOpsFactory`): + 0, − 1, * 2, / 3, ^ 4.
-fn priority(op: char) -> u8 {
-    match op {
-        '+' => 0,
-        '-' => 1,
-        '*' => 2,
-        '/' => 3,
-        _ => 4,
-    }
-}
-
-impl Parser {
-    fn peek(&self) -> Option<&Tok> {
-        self.tokens.get(self.pos).map(|t| &t.tok)
-    }
-
-    fn at(&self) -> usize {
-        self.tokens
-            .get(self.pos)
-            .or(self.tokens.last())
-            .map_or(0, |t| t.at)
-    }
-
-    /// Binary operators of priority ≥ `min`, from the left.
-    fn expr(&mut self, min: u8) -> Result<Expr, Error> {
-        let mut lhs = self.unary()?;
-        while let Some(Tok::Op(op)) = self.peek().cloned() {
-            let p = priority(op);
-            if p < min {
-                break;
-            }
-            self.pos += 1;
-            let rhs = self.expr(p + 1)?;
-            lhs = match op {
-                '+' => &lhs + &rhs,
-                '-' => &lhs - &rhs,
-                '*' => &lhs * &rhs,
-                '/' => lhs.div(&rhs)?,
-                _ => power(&lhs, &rhs)?,
-            };
-        }
-        Ok(lhs)
+    fn binary(&mut self, op: char, lhs: Expr, rhs: Expr) -> Result<Expr, Error> {
+        Ok(match op {
+            '+' => &lhs + &rhs,
+            '-' => &lhs - &rhs,
+            '*' => &lhs * &rhs,
+            '/' => lhs.div(&rhs)?,
+            _ => power(&lhs, &rhs)?,
+        })
     }
 
     /// Prefix operators and functions, then an operand.
-    fn unary(&mut self) -> Result<Expr, Error> {
-        let at = self.at();
-        match self.peek().cloned() {
+    fn unary(&mut self, c: &mut Cursor) -> Result<Expr, Error> {
+        let at = c.at();
+        match c.peek().cloned() {
             Some(Tok::Op('-')) => {
-                self.pos += 1;
-                Ok(-self.unary()?)
+                c.pos += 1;
+                Ok(-self.unary(c)?)
             }
             Some(Tok::Op('+')) => {
-                self.pos += 1;
-                self.unary()
+                c.pos += 1;
+                self.unary(c)
             }
             Some(Tok::Ident(name)) if name == "sin" || name == "cos" => {
-                self.pos += 1;
-                let arg = self.unary()?;
+                c.pos += 1;
+                let arg = self.unary(c)?;
                 if name == "sin" {
                     Expr::sin_of(&arg)
                 } else {
@@ -312,13 +86,13 @@ impl Parser {
                 }
             }
             Some(Tok::Ident(name)) if OTHER_FUNCTIONS.contains(&name.as_str()) => {
-                self.pos += 1;
+                c.pos += 1;
                 // Parse the operand anyway, so that a syntax error is still reported as one.
-                self.unary()?;
+                self.unary(c)?;
                 Err(Error::NotExact(format!("the function `{name}`")))
             }
             Some(Tok::Ident(name)) => {
-                self.pos += 1;
+                c.pos += 1;
                 match name.as_str() {
                     "pi" | "PI" | "π" => Ok(Expr::pi()),
                     "TAU" | "τ" => Ok(Expr::pi().scale(&crate::expr::rat(2))),
@@ -328,19 +102,14 @@ impl Parser {
                 }
             }
             Some(Tok::Num(value)) => {
-                self.pos += 1;
+                c.pos += 1;
                 Ok(Expr::constant(value))
             }
             Some(Tok::Open) => {
-                self.pos += 1;
-                let e = self.expr(0)?;
-                match self.peek() {
-                    Some(Tok::Close) => {
-                        self.pos += 1;
-                        Ok(e)
-                    }
-                    _ => Err(syntax(self.at(), "expected `)`")),
-                }
+                c.pos += 1;
+                let e = expr(self, c, 0)?;
+                c.expect(Tok::Close, "`)`")?;
+                Ok(e)
             }
             Some(Tok::Close) => Err(syntax(at, "unexpected `)`")),
             Some(Tok::Punct(c)) => Err(syntax(at, &format!("unexpected `{c}`"))),

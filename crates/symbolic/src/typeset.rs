@@ -3,7 +3,7 @@
 //! bringing it into the normal form, so that a typo stays where the paper put it.
 //!
 //! [`parse_syntax`] reads the text with the same tokens and priorities as [`crate::parse`]
-//! (exmex's: `^` > `/` > `*` > `-` > `+`, prefix operators and functions tighter than any
+//! (one tokenizer and operator grammar, `token.rs`; exmex's: `^` > `/` > `*` > `-` > `+`, prefix operators and functions tighter than any
 //! binary operator) into a [`Syntax`] tree that keeps the brackets that were written.
 //! Anything exmex reads is accepted here — `exp`, `sqrt`, division by a symbol — since a
 //! printed formula need not be in the exact class. The renderers add no brackets the text
@@ -11,9 +11,9 @@
 //! (−x)², and so it prints).
 
 use crate::error::Error;
-use crate::parse::{Tok, Token, syntax, tokenize};
 use crate::print::{Names, latex_escape, xml_escape};
 use crate::symbol::Symbol;
+use crate::token::{Cursor, Grammar, Tok, expr, read, syntax};
 
 /// A formula as written.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,112 +43,66 @@ const FUNCTIONS: [&str; 28] = [
 
 /// Reads `text` (exmex syntax, plus `[A, B; C, D]` blocks) into its syntax tree.
 pub fn parse_syntax(text: &str) -> Result<Syntax, Error> {
-    let mut p = Parser {
-        tokens: tokenize(text)?,
-        pos: 0,
-    };
-    let e = p.expr(0)?;
-    match p.tokens.get(p.pos) {
-        None => Ok(e),
-        Some(t) => Err(syntax(t.at, "expected an operator or the end")),
-    }
+    read(AsWritten, text)
 }
 
-struct Parser {
-    tokens: Vec<Token>,
-    pos: usize,
-}
+/// The grammar as written: operands and operators become nodes.
+struct AsWritten;
 
-fn priority(op: char) -> u8 {
-    match op {
-        '+' => 0,
-        '-' => 1,
-        '*' => 2,
-        '/' => 3,
-        _ => 4,
-    }
-}
+impl Grammar for AsWritten {
+    type Node = Syntax;
 
-impl Parser {
-    fn peek(&self) -> Option<&Tok> {
-        self.tokens.get(self.pos).map(|t| &t.tok)
+    fn binary(&mut self, op: char, lhs: Syntax, rhs: Syntax) -> Result<Syntax, Error> {
+        Ok(Syntax::Bin(op, Box::new(lhs), Box::new(rhs)))
     }
 
-    fn at(&self) -> usize {
-        self.tokens
-            .get(self.pos)
-            .or(self.tokens.last())
-            .map_or(0, |t| t.at)
-    }
-
-    fn expr(&mut self, min: u8) -> Result<Syntax, Error> {
-        let mut lhs = self.unary()?;
-        while let Some(Tok::Op(op)) = self.peek().cloned() {
-            let p = priority(op);
-            if p < min {
-                break;
-            }
-            self.pos += 1;
-            let rhs = self.expr(p + 1)?;
-            lhs = Syntax::Bin(op, Box::new(lhs), Box::new(rhs));
-        }
-        Ok(lhs)
-    }
-
-    fn unary(&mut self) -> Result<Syntax, Error> {
-        let at = self.at();
-        let Some(token) = self.tokens.get(self.pos).cloned() else {
+    fn unary(&mut self, c: &mut Cursor) -> Result<Syntax, Error> {
+        let at = c.at();
+        let Some(token) = c.tokens.get(c.pos).cloned() else {
             return Err(syntax(at, "unexpected end of the expression"));
         };
-        self.pos += 1;
+        c.pos += 1;
         match token.tok {
-            Tok::Op('-') => Ok(Syntax::Neg(Box::new(self.unary()?))),
-            Tok::Op('+') => self.unary(),
+            Tok::Op('-') => Ok(Syntax::Neg(Box::new(self.unary(c)?))),
+            Tok::Op('+') => self.unary(c),
             Tok::Op(op) => Err(syntax(at, &format!("`{op}` needs a left operand"))),
             Tok::Ident(name)
-                if FUNCTIONS.contains(&name.as_str()) && self.peek() == Some(&Tok::Open) =>
+                if FUNCTIONS.contains(&name.as_str()) && c.peek() == Some(&Tok::Open) =>
             {
-                Ok(Syntax::Call(name, Box::new(self.unary()?)))
+                Ok(Syntax::Call(name, Box::new(self.unary(c)?)))
             }
             Tok::Ident(name) => Ok(Syntax::Sym(name)),
             Tok::Num(_) => Ok(Syntax::Num(token.text)),
             Tok::Open => {
-                let e = self.expr(0)?;
-                self.expect(Tok::Close, "`)`")?;
+                let e = expr(self, c, 0)?;
+                c.expect(Tok::Close, "`)`")?;
                 Ok(Syntax::Paren(Box::new(e)))
             }
-            Tok::Punct('[') => self.block(),
+            Tok::Punct('[') => self.block(c),
             Tok::Close => Err(syntax(at, "unexpected `)`")),
             Tok::Punct(c) => Err(syntax(at, &format!("unexpected `{c}`"))),
         }
     }
+}
 
-    fn expect(&mut self, tok: Tok, what: &str) -> Result<(), Error> {
-        if self.peek() == Some(&tok) {
-            self.pos += 1;
-            Ok(())
-        } else {
-            Err(syntax(self.at(), &format!("expected {what}")))
-        }
-    }
-
+impl AsWritten {
     /// The rest of a block after its `[`: entries by `,`, rows by `;`, up to `]`.
-    fn block(&mut self) -> Result<Syntax, Error> {
+    fn block(&mut self, c: &mut Cursor) -> Result<Syntax, Error> {
         let mut rows = vec![Vec::new()];
         loop {
-            let e = self.expr(0)?;
+            let e = expr(self, c, 0)?;
             rows.last_mut().expect("a row").push(e);
-            match self.peek() {
-                Some(Tok::Punct(',')) => self.pos += 1,
+            match c.peek() {
+                Some(Tok::Punct(',')) => c.pos += 1,
                 Some(Tok::Punct(';')) => {
-                    self.pos += 1;
+                    c.pos += 1;
                     rows.push(Vec::new());
                 }
                 Some(Tok::Punct(']')) => {
-                    self.pos += 1;
+                    c.pos += 1;
                     return Ok(Syntax::Block(rows));
                 }
-                _ => return Err(syntax(self.at(), "expected `,`, `;` or `]`")),
+                _ => return Err(syntax(c.at(), "expected `,`, `;` or `]`")),
             }
         }
     }
