@@ -8,8 +8,8 @@ use clap::Args;
 use serde::Serialize;
 
 use super::print_json;
-use super::walk::{
-    StepOutput, WalkingRobotArgs, degrees, load_robot, parse_state, show, step_error,
+use super::walking::{
+    RobotHeader, StepOutput, WalkingRobotArgs, load_robot, parse_state, show, step_error,
     trajectory_csv, write_csv,
 };
 use crate::error::CliError;
@@ -46,12 +46,9 @@ pub struct CycleArgs {
 /// The JSON of `fivelink cycle`.
 #[derive(Debug, Serialize)]
 pub struct CycleOutput {
-    /// The robot's name.
-    pub robot: String,
-    /// Coordinate names in file order.
-    pub coordinates: Vec<String>,
-    /// The ground slope, rad.
-    pub slope: f64,
+    /// The robot, its coordinates and the slope.
+    #[serde(flatten)]
+    pub header: RobotHeader,
     /// The post-impact state x* = P(x*) (q then q̇, file order).
     pub fixed_point: Vec<f64>,
     /// The step period, s.
@@ -99,14 +96,7 @@ pub fn run(args: &CycleArgs) -> Result<u8, CliError> {
     let step_out = StepOutput::new(1, 0.0, &step, &robot);
     let code = u8::from(!step_out.checks.pass);
     let out = CycleOutput {
-        robot: robot.spec.name.clone(),
-        coordinates: robot
-            .spec
-            .coordinates()
-            .iter()
-            .map(|c| c.to_string())
-            .collect(),
-        slope: robot.walker.ground.slope,
+        header: robot.header(),
         fixed_point: cycle.fixed_point.clone(),
         period: cycle.period,
         residual: cycle.residual,
@@ -121,12 +111,7 @@ pub fn run(args: &CycleArgs) -> Result<u8, CliError> {
         print_json(&out)?;
         return Ok(code);
     }
-    println!(
-        "{}: periodic passive gait on a {}° slope, states ({})",
-        out.robot,
-        degrees(out.slope),
-        robot.state_names().join(", ")
-    );
+    println!("{}", robot.heading("periodic passive gait"));
     println!("fixed point  {}", show(&out.fixed_point));
     println!(
         "period {:.9} s   |P(x) − x| = {:.3e}   Newton iterations {}",

@@ -17,6 +17,7 @@ pub mod simulate;
 pub mod sweep;
 pub mod verify;
 pub mod walk;
+pub mod walking;
 
 /// Run one command; `Ok(code)` is 0, or 1 when a check failed but everything was written.
 pub fn run(command: &Command) -> Result<u8, CliError> {

@@ -91,13 +91,18 @@ pub fn parse_grid(args: &[String], case: &gait::Case) -> Result<Grid, CliError> 
         .map(|a| parse_vary(a))
         .collect::<Result<Vec<_>, _>>()?;
     Grid::new(vary, case).map_err(|e| {
-        let arg = |name: &str| {
-            let found = args
-                .iter()
-                .rev()
-                .find(|a| a.split('=').next().map(str::trim) == Some(name));
+        // The `--vary` that names `name` as the user wrote it (quoted; the last one, or the
+        // first), else the bare name.
+        let written = |name: &str, last: bool| {
+            let names = |a: &&String| a.split('=').next().map(str::trim) == Some(name);
+            let found = if last {
+                args.iter().rev().find(names)
+            } else {
+                args.iter().find(names)
+            };
             found.map_or_else(|| name.to_owned(), |a| format!("{a:?}"))
         };
+        let arg = |name: &str| written(name, true);
         CliError::Input(match &e {
             GridError::Empty => "--vary: at least one NAME=START:STOP:N is required".to_owned(),
             GridError::TooMany { count } => {
@@ -109,9 +114,7 @@ pub fn parse_grid(args: &[String], case: &gait::Case) -> Result<Grid, CliError> 
             GridError::Duplicate { first, second } => format!(
                 "--vary {}: the parameter is already varied by --vary {}",
                 arg(second),
-                args.iter()
-                    .find(|a| a.split('=').next().map(str::trim) == Some(first.as_str()))
-                    .map_or_else(|| first.clone(), |a| format!("{a:?}"))
+                written(first, false)
             ),
             GridError::BadRange { .. } | GridError::TooLarge { .. } => format!("--vary: {e}"),
         })
