@@ -310,6 +310,11 @@ fn bad_input_names_the_argument_and_exits_2() {
             ],
             "no heel strike",
         ),
+        // Thrown backwards: the stance leg falls flat, the hip through the ground.
+        (
+            vec!["walk", "--robot", &cg, "--state", "0.2,-0.3,3,0"],
+            "the hip passed below the ground",
+        ),
         // Zero iterations from a guess that is not a fixed point to 1e-10.
         (
             vec![
@@ -327,7 +332,13 @@ fn bad_input_names_the_argument_and_exits_2() {
     for (args, needle) in cases {
         let out = fivelink(&args, dir);
         assert_input_error(&out, needle);
-        if needle == "no heel strike" || needle == "no periodic gait found" {
+        if [
+            "no heel strike",
+            "no periodic gait found",
+            "the hip passed below the ground",
+        ]
+        .contains(&needle)
+        {
             let err = String::from_utf8_lossy(&out.stderr);
             assert!(
                 err.contains(if args[0] == "walk" {
@@ -345,7 +356,9 @@ fn bad_input_names_the_argument_and_exits_2() {
 fn a_walk_that_falls_reports_the_steps_made_and_exits_1() {
     let tmp = scratch("falls");
     // On level ground the passive compass gait loses energy at every impact and falls
-    // within a few dozen steps (measured: no heel strike at step 16).
+    // (measured: two steps, then the stance leg falls back flat and the hip passes below
+    // the ground in the third; without the hip's guard the walk went on through the ground
+    // to "no heel strike" at step 16).
     let out = fivelink(
         &[
             "walk",
@@ -366,6 +379,6 @@ fn a_walk_that_falls_reports_the_steps_made_and_exits_1() {
     let made = v["steps"].as_array().unwrap().len();
     assert!((1..40).contains(&made), "{made}");
     let why = v["stopped"].as_str().unwrap();
-    assert!(why.contains("no heel strike"), "{why}");
+    assert!(why.contains("the hip passed below the ground"), "{why}");
     assert!(why.starts_with(&format!("step {}", made + 1)), "{why}");
 }

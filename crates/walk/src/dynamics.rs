@@ -70,6 +70,20 @@ pub trait Dynamics {
     /// Position (x, y) of the swing point.
     fn swing_point(&self, q: &[f64]) -> [f64; 2];
 
+    /// The points besides the swing point that must stay above the ground in single support
+    /// (a hip, knees, a torso tip), by name: a step ends with
+    /// [`Error::ThroughGround`](crate::Error::ThroughGround) when one passes below it (the
+    /// robot fell). None by default.
+    fn guarded_points(&self) -> &[String] {
+        &[]
+    }
+
+    /// Position of [`Dynamics::guarded_points`]`[i]` at state `x` (from its q part).
+    fn guarded_point_at(&self, i: usize, x: &Self::State) -> [f64; 2] {
+        let _ = (i, x);
+        [f64::NAN; 2]
+    }
+
     /// Velocity of the swing point.
     fn swing_velocity(&self, q: &[f64], dq: &[f64]) -> [f64; 2];
 

@@ -34,6 +34,17 @@ pub enum Error {
         /// The time limit, s.
         within: f64,
     },
+    /// A guarded point ([`crate::Dynamics::guarded_points`], e.g. the hip) passed below the
+    /// ground during single support, or started below it: the robot fell.
+    #[error(
+        "the {point} passed below the ground {t} s into the step (the robot fell before a heel strike)"
+    )]
+    ThroughGround {
+        /// The point's name in the robot file.
+        point: String,
+        /// Time into the step, s (0: it started below the ground).
+        t: f64,
+    },
     /// The impact's KKT system is singular (e.g. a swing point on the stance link's axis).
     #[error("the impact system is singular at this configuration")]
     SingularImpact,

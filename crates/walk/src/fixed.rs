@@ -119,6 +119,17 @@ impl<const N: usize, const A: usize> Dynamics for FixedRobotDynamics<N, A> {
             .map_or([f64::NAN; 2], |p| [p.x, p.y])
     }
 
+    fn guarded_points(&self) -> &[String] {
+        self.dynamic.guarded_points()
+    }
+
+    fn guarded_point_at(&self, i: usize, x: &Phase<N>) -> [f64; 2] {
+        self.dynamic
+            .guarded_site(i)
+            .and_then(|site| self.fixed.position(site, &SVector::from(x.0[0])).ok())
+            .map_or([f64::NAN; 2], |p| [p.x, p.y])
+    }
+
     fn swing_velocity(&self, q: &[f64], dq: &[f64]) -> [f64; 2] {
         self.fixed
             .velocity(self.swing, &sv(q), &sv(dq))

@@ -20,6 +20,8 @@ pub struct RobotDynamics {
     floating: FloatingModel,
     swing: Site,
     no_torque: DVector<f64>,
+    guarded: Vec<String>,
+    guarded_sites: Vec<Site>,
 }
 
 impl RobotDynamics {
@@ -28,17 +30,45 @@ impl RobotDynamics {
         let walking = spec.walking.as_ref().ok_or(Error::NoWalking)?;
         let floating = Model::floating(spec).map_err(|e| Error::Model(Box::new(e)))?;
         let no_torque = DVector::zeros(floating.fixed().actuators());
+        let (guarded, guarded_sites) = guarded(spec, walking.swing_point, floating.fixed());
         Ok(RobotDynamics {
             floating,
             swing: Site::Point(walking.swing_point),
             no_torque,
+            guarded,
+            guarded_sites,
         })
+    }
+
+    /// The site of [`Dynamics::guarded_points`]`[i]`.
+    pub(crate) fn guarded_site(&self, i: usize) -> Option<Site> {
+        self.guarded_sites.get(i).copied()
     }
 
     /// The single-support (pinned) model.
     pub fn fixed(&self) -> &Model {
         self.floating.fixed()
     }
+}
+
+/// The robot file's named points that a step guards against passing below the ground: every
+/// `[[point]]` but the swing point, except a point fixed at the stance contact (all lever arms
+/// zero): its height is 0 at every configuration, and rounding would give it a random sign.
+/// Such a point is recognised by its position at a generic configuration being exactly
+/// (0, 0), which for non-zero lever arms happens only on a set of measure zero.
+fn guarded(spec: &RobotSpec, swing: usize, model: &Model) -> (Vec<String>, Vec<Site>) {
+    let generic = DVector::from_fn(model.dof(), |i, _| 0.3 + 0.4 * i as f64);
+    spec.points
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != swing)
+        .filter(|&(i, _)| {
+            model
+                .position(Site::Point(i), &generic)
+                .is_ok_and(|p| p != Vector2::zeros())
+        })
+        .map(|(i, p)| (p.name.clone(), Site::Point(i)))
+        .unzip()
 }
 
 fn dv(x: &[f64]) -> DVector<f64> {
@@ -79,6 +109,17 @@ impl Dynamics for RobotDynamics {
 
     fn swing_point(&self, q: &[f64]) -> [f64; 2] {
         or_nan2(self.fixed().position(self.swing, &dv(q)))
+    }
+
+    fn guarded_points(&self) -> &[String] {
+        &self.guarded
+    }
+
+    fn guarded_point_at(&self, i: usize, x: &Vec<f64>) -> [f64; 2] {
+        match self.guarded_site(i) {
+            Some(site) => or_nan2(self.fixed().position(site, &dv(&x[..self.dof()]))),
+            None => [f64::NAN; 2],
+        }
     }
 
     fn swing_velocity(&self, q: &[f64], dq: &[f64]) -> [f64; 2] {

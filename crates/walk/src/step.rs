@@ -6,7 +6,10 @@
 //! swing point is behind the stance contact, the only event is "the swing point passes ahead"
 //! (so scuffing is ignored); once it is ahead, the events are "height crosses zero downwards"
 //! (heel strike, the end of the phase) and "the swing point falls back behind" (then the first
-//! phase resumes). Each phase starts with the step size the previous one predicted.
+//! phase resumes). Each phase starts with the step size the previous one predicted. In every
+//! phase a further event watches the robot's other named points ([`Dynamics::guarded_points`],
+//! e.g. the hip): the lowest one crossing the ground downwards ends the step as a fall
+//! ([`Error::ThroughGround`]), as does a start with one below the ground.
 
 use crate::dynamics::Dynamics;
 use crate::error::Error;
@@ -174,6 +177,21 @@ impl<D: Dynamics> Walker<D> {
         let axes = self.ground.axes();
         let height = |x: &D::State| axes.height(swing(x));
         let ahead = |x: &D::State| axes.ahead(swing(x));
+        // The guarded points (a hip, knees): the lowest one's height above the ground, and
+        // which one it is. Passing below the ground ends the step as a fall.
+        let guarded = self.model.guarded_points();
+        let lowest = |x: &D::State| -> (f64, usize) {
+            (0..guarded.len())
+                .map(|i| (axes.height(self.model.guarded_point_at(i, x)), i))
+                .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a })
+        };
+        let fell = |x: &D::State, t: f64| Error::ThroughGround {
+            point: guarded[lowest(x).1].clone(),
+            t,
+        };
+        if lowest(&y).0 < 0.0 {
+            return Err(fell(&y, 0.0));
+        }
         let mut h0: Option<f64> = None;
         let record = self.options.record;
         let mut trajectory = Vec::new();
@@ -222,6 +240,14 @@ impl<D: Dynamics> Walker<D> {
                         .terminal(true),
                 ]
             };
+            let through = events.len();
+            if !guarded.is_empty() {
+                events.push(
+                    Event::new(|_, x: &D::State| lowest(x).0)
+                        .direction(Direction::Falling)
+                        .terminal(true),
+                );
+            }
             let sol = dopri::integrate_with_events(rhs, t, &y, tf, &opts, &mut events);
             if let Some(e) = failure.borrow_mut().take() {
                 return Err(Error::Model(Box::new(e)));
@@ -246,6 +272,7 @@ impl<D: Dynamics> Walker<D> {
             }
             h0 = Some(sol.next_step().abs()).filter(|h| *h > 0.0 && h.is_finite());
             match hit {
+                Some(i) if i == through => return Err(fell(&y, t)),
                 Some(0) if ahead_now => {
                     return Ok((t, y.as_slice().to_vec(), trajectory, evaluations));
                 }

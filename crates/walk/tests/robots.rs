@@ -119,3 +119,97 @@ fn the_fixed_size_route_steps_like_the_dynamic_route() {
     // A spec of the wrong size is a typed error, not a panic.
     assert!(walk::fixed_walker::<3, 0>(&spec, None).is_err());
 }
+
+/// The compass gait's hip is at l (−sin θs, cos θs), its height above the slope γ is
+/// l cos(θs + γ): it reaches the ground when the stance leg lies flat, θs = π/2 − γ.
+fn hip_height(spec: &model::spec::RobotSpec, ths: f64) -> f64 {
+    let walking = spec.walking.as_ref().unwrap();
+    let l = spec.links[0].length.value;
+    l * (ths + walking.slope.value).cos()
+}
+
+#[test]
+fn a_hip_through_the_ground_ends_the_step_as_a_fall_on_both_routes() {
+    let spec = robot("compass-gait.toml");
+    // Thrown backwards: the stance leg rotates back and falls flat before the swing foot
+    // can strike ahead (without the hip's guard: no heel strike within the time limit).
+    let x0 = [0.2, -0.3, 3.0, 0.0];
+    let dynamic = walk::walker(&spec, None).unwrap();
+    let fixed = walk::fixed_walker::<2, 0>(&spec, None).unwrap();
+    assert_eq!(dynamic.model.guarded_points(), ["hip".to_string()]);
+    let mut times = Vec::new();
+    for err in [dynamic.step(&x0), fixed.step(&x0)] {
+        match err {
+            Err(walk::Error::ThroughGround { point, t }) => {
+                assert_eq!(point, "hip");
+                times.push(t);
+            }
+            other => panic!("expected a fall, got {other:?}"),
+        }
+    }
+    assert!(
+        times[0] > 0.0 && (times[0] - times[1]).abs() <= 1e-12,
+        "{times:?}"
+    );
+    // Independently of the walker's events: integrate the pinned model to that time with
+    // dopri and look at θs there, where the hip must be on the ground (the event is
+    // located to ~1e-12 in t; the hip moves at ~3 m/s).
+    let fm = model::tree::FixedModel::<2, 0>::new(&spec).unwrap();
+    let rhs = |_t: f64, y: &[f64; 4], dy: &mut [f64; 4]| {
+        let v = nalgebra::SVector::<f64, 2>::new;
+        let a = fm
+            .forward_dynamics(&v(y[0], y[1]), &v(y[2], y[3]), &nalgebra::SVector::zeros())
+            .unwrap();
+        *dy = [y[2], y[3], a[0], a[1]];
+    };
+    let opts = dopri::Options::default().rtol(1e-12).atol(1e-12);
+    let sol = dopri::integrate(rhs, 0.0, &x0, times[0], &opts).unwrap();
+    let ths = sol.last().1[0];
+    assert!(
+        hip_height(&spec, ths).abs() <= 1e-9,
+        "hip at {}",
+        hip_height(&spec, ths)
+    );
+    // Just before it the hip was above the ground: the first crossing, not a later one.
+    let before = dopri::integrate(rhs, 0.0, &x0, 0.99 * times[0], &opts).unwrap();
+    assert!(hip_height(&spec, before.last().1[0]) > 0.0);
+}
+
+#[test]
+fn a_start_with_the_hip_below_the_ground_is_a_fall_at_once() {
+    let spec = robot("compass-gait.toml");
+    let w = walk::walker(&spec, None).unwrap();
+    // θs = 1.6 > π/2 − γ: the stance leg leans back below the slope.
+    assert!(hip_height(&spec, 1.6) < 0.0);
+    assert!(matches!(
+        w.step(&[1.6, -0.3, 0.0, 0.0]),
+        Err(walk::Error::ThroughGround { ref point, t }) if point == "hip" && t == 0.0
+    ));
+    // A walk stops there with the reason and no step.
+    let walk = w.walk(&[1.6, -0.3, 0.0, 0.0], 3);
+    assert!(walk.steps.is_empty());
+    assert!(
+        walk.stopped
+            .unwrap()
+            .to_string()
+            .contains("hip passed below the ground")
+    );
+}
+
+#[test]
+fn every_named_point_but_the_swing_point_is_guarded() {
+    // The paper's five-link files name the stance knee, the hip, the torso tip and the swing
+    // knee besides the swing ankle; RABBIT the hip, the torso tip and the swing knee.
+    let names = |file: &str| {
+        walk::walker(&robot(file), None)
+            .unwrap()
+            .model
+            .guarded_points()
+            .to_vec()
+    };
+    assert_eq!(
+        names("arous-boubaker-2014.toml"),
+        ["stance knee", "hip", "torso tip", "swing knee"]
+    );
+    assert_eq!(names("rabbit.toml"), ["hip", "torso tip", "swing knee"]);
+}
