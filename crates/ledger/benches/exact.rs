@@ -15,8 +15,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ledger::{Claim, Status};
+use model::Params;
+use model::spec::RobotSpec;
 use model::symbolic::{SymbolicModel, derive};
-use model::{Params, paper_spec};
 
 /// Judges the printed body and the correction of every claim in the exact class; returns how
 /// many bodies were judged and how many of them hold (so nothing is optimised away).
@@ -44,7 +45,7 @@ fn bench(c: &mut Criterion) {
     let (judged, _) = judge_all(ledger.claims(), model, &reading);
     // 73 claims of the paper are in the exact class, five of them with a correction there.
     assert!(judged >= 73, "only {judged} bodies judged exactly");
-    let spec = paper_spec(&Params::default(), reading.convention);
+    let spec = RobotSpec::five_link(&Params::default(), reading.convention);
     let mut group = c.benchmark_group("exact");
     group.bench_function("judge_all", |b| {
         b.iter(|| judge_all(black_box(ledger.claims()), model, &reading))

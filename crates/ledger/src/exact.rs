@@ -1,7 +1,7 @@
 //! Exact verdicts: a claim whose printed expression lies in the exact class is judged by the
 //! normal form of printed − true, not by sampling.
 //!
-//! The truth is `model::symbolic::derive` on `model::paper_spec` — the paper's robot derived
+//! The truth is `model::symbolic::derive` on `model::spec::RobotSpec::five_link` — the paper's robot derived
 //! symbolically in the paper's own symbols (`m1..m5 l1..l5 k1..k5 I1..I5 g th1..th5
 //! dth1..dth5`) — for the convention of the reading. A claim is judged exactly when
 //!
@@ -25,8 +25,9 @@
 use std::sync::OnceLock;
 
 use gait::{Projection, Reading};
+use model::spec::RobotSpec;
 use model::symbolic::{SymbolicModel, derive};
-use model::{Convention, Params, paper_spec};
+use model::{Convention, Params};
 use symbolic::print::{self, Names, Style};
 use symbolic::{Expr, Symbol, ratio};
 
@@ -113,8 +114,16 @@ pub fn models() -> Option<&'static [SymbolicModel; 2]> {
     static MODELS: OnceLock<Option<[SymbolicModel; 2]>> = OnceLock::new();
     MODELS
         .get_or_init(|| {
-            let p = derive(&paper_spec(&Params::default(), Convention::Printed)).ok()?;
-            let h = derive(&paper_spec(&Params::default(), Convention::Hanging)).ok()?;
+            let p = derive(&RobotSpec::five_link(
+                &Params::default(),
+                Convention::Printed,
+            ))
+            .ok()?;
+            let h = derive(&RobotSpec::five_link(
+                &Params::default(),
+                Convention::Hanging,
+            ))
+            .ok()?;
             Some([p, h])
         })
         .as_ref()
@@ -141,6 +150,10 @@ fn one_index(s: &str) -> Option<usize> {
     (s.len() == 1).then(|| s.parse().ok()).flatten()
 }
 
+/// The point of the paper's robot whose position is h(θ) of (1) (`foot_x`, `foot_y`) and whose
+/// Jacobian is J(θ) of (2) (`J<i><j>`).
+const FOOT: &str = "swing ankle";
+
 /// The exact truth of the registry quantity `name` in `model`, if it has one.
 pub fn truth(model: &SymbolicModel, name: &str) -> Option<Expr> {
     let n = model.coordinates.len();
@@ -164,7 +177,7 @@ pub fn truth(model: &SymbolicModel, name: &str) -> Option<Expr> {
         return entry(&model.torque_map, two_indices(rest)?);
     }
     if let Some(rest) = name.strip_prefix('J') {
-        let foot = model.points.first()?;
+        let foot = model.point(FOOT)?;
         return entry(&foot.jacobian, two_indices(rest)?);
     }
     if let Some(rest) = name.strip_prefix('h') {
@@ -181,8 +194,8 @@ pub fn truth(model: &SymbolicModel, name: &str) -> Option<Expr> {
         return model.gravity.get(one_index(i)?.checked_sub(1)?).cloned();
     }
     match name {
-        "foot_x" => model.points.first().map(|p| p.position[0].clone()),
-        "foot_y" => model.points.first().map(|p| p.position[1].clone()),
+        "foot_x" => model.point(FOOT).map(|p| p.position[0].clone()),
+        "foot_y" => model.point(FOOT).map(|p| p.position[1].clone()),
         _ => None,
     }
 }

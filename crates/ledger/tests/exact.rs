@@ -258,7 +258,7 @@ fn exact_constants_of_14_equal_gait_reduce() {
             };
             let case = case.with_reading(&reading);
             let red = gait::reduce(&case.robot().unwrap(), &case.gait).unwrap();
-            let spec = model::paper_spec(&case.robot, reading.convention);
+            let spec = model::spec::RobotSpec::five_link(&case.robot, reading.convention);
             let values = model::symbolic::SymbolicModel::parameter_values(&spec);
             let model = ledger::exact::model(reading.convention).unwrap();
             let value = |s: &Symbol| {

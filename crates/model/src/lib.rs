@@ -8,19 +8,20 @@
 //!   derivation is in the [`robot`] module docs.
 //! * [`geometry`] — the chain's geometry, generic over the number type.
 //! * [`symbolic`] — the model of any [`spec::RobotSpec`] as exact expressions in its own symbols
-//!   ([`paper_spec`] is the paper's robot as one).
+//!   ([`spec::RobotSpec::five_link`] is the paper's robot as one).
 //! * [`ad`] — the same quantities by automatic differentiation of L = T − V: the independent
 //!   ground truth the tests compare against.
 //! * [`spec`] — a planar tree robot as data, the input of the general model.
 //! * [`tree`] — the general model of any planar tree of links from a spec: numeric routes
 //!   ([`tree::Model`], dynamic size), the floating-base model ([`tree::FloatingModel`]) and
-//!   the AD ground truth ([`tree::ad`]); the five-link as a spec:
-//!   [`spec::RobotSpec::five_link`].
+//!   the AD ground truth ([`tree::ad`]).
+//! * [`spec::RobotSpec::five_link`] — the paper's biped as a spec, in its symbols: the one
+//!   description the symbolic and the numeric routes share.
 
 pub mod ad;
 pub mod fast;
+mod five_link;
 pub mod geometry;
-mod paper_spec;
 mod params;
 pub mod robot;
 pub mod robot_file;
@@ -28,6 +29,5 @@ pub mod spec;
 pub mod symbolic;
 pub mod tree;
 
-pub use paper_spec::paper_spec;
 pub use params::{Convention, ParamError, ParamWarning, Params, ParseConventionError};
 pub use robot::{DynamicsError, Joints, Matrix2x5, Matrix5, Robot, Terms, Vector2, Vector5};

@@ -324,6 +324,11 @@ pub fn derive(spec: &RobotSpec) -> Result<SymbolicModel, SymbolicModelError> {
 }
 
 impl SymbolicModel {
+    /// The named point `name` (`"swing ankle"`), if the robot has one.
+    pub fn point(&self, name: &str) -> Option<&SymbolicPoint> {
+        self.points.iter().find(|p| p.name == name)
+    }
+
     /// `e` with every parameter defined by an expression of other parameters replaced by that
     /// expression, recursively (`l` → `a + b`), so that equality with an expression written
     /// in the base parameters is decided exactly. Parameters with plain numbers stay symbols.

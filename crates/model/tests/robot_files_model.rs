@@ -2,7 +2,9 @@
 //! or independent closed forms:
 //! * the paper's biped, both conventions: today's closed form `model::Robot` (M, H, G, D, T, V,
 //!   swing ankle and its Jacobian), at random states;
-//! * RABBIT: the automatic-differentiation route.
+//! * RABBIT: the automatic-differentiation route;
+//! * the paper's files are `RobotSpec::five_link` (the spec the symbolic route and the
+//!   ledger derive from), field by field.
 //!
 //! The compass gait's published model (Goswami, Thuilot & Espiau 1998: M(θ), N(θ, θ̇), g(θ) and
 //! the impact) is claims data, `derivations/goswami-1998/claims.toml`, judged by the ledger
@@ -108,5 +110,24 @@ fn rabbit_through_the_general_model_equals_automatic_differentiation() {
         assert!(max_diff(t.m.as_slice(), m.as_slice()) <= 1e-12 * scale(m.as_slice()));
         assert!(max_diff(t.h.as_slice(), h.as_slice()) <= 1e-12 * scale(h.as_slice()));
         assert!(max_diff(t.g.as_slice(), g.as_slice()) <= 1e-12 * scale(g.as_slice()));
+    }
+}
+
+/// The paper's files are `RobotSpec::five_link` written as data: the same spec field by field
+/// (links, angles, expressions and values of every quantity, points, actuators, `[walking]`),
+/// apart from the name. The values compare exactly: both are the same decimal literals of
+/// Table 1 and the same differences `l4 - k4`, `l5 - k5` evaluated in f64.
+#[test]
+fn the_paper_files_are_the_five_link_spec() {
+    for (file, convention) in [
+        ("arous-boubaker-2014.toml", Convention::Printed),
+        ("arous-boubaker-2014-hanging.toml", Convention::Hanging),
+    ] {
+        let from_file = load(file);
+        let spec = RobotSpec {
+            name: from_file.name.clone(),
+            ..RobotSpec::five_link(&Params::default(), convention)
+        };
+        assert_eq!(from_file, spec, "{file}");
     }
 }

@@ -1,12 +1,13 @@
-//! The symbolic route (`model::symbolic::derive` on `model::paper_spec`) against the numeric
+//! The symbolic route (`model::symbolic::derive` on `RobotSpec::five_link`) against the numeric
 //! closed form `model::Robot`, and its exact internal identities.
 
 mod common;
 
 use std::collections::HashMap;
 
+use model::spec::RobotSpec;
 use model::symbolic::{SymbolicModel, derive};
-use model::{Convention, Params, Robot, Vector5, paper_spec};
+use model::{Convention, Params, Robot, Vector5};
 use proptest::prelude::*;
 use symbolic::{Expr, Symbol, parse};
 
@@ -16,7 +17,7 @@ fn eval(e: &Expr, values: &HashMap<String, f64>) -> f64 {
 }
 
 fn values(params: &Params, q: &Vector5, dq: &Vector5) -> HashMap<String, f64> {
-    let spec = paper_spec(params, Convention::Printed);
+    let spec = RobotSpec::five_link(params, Convention::Printed);
     let mut v: HashMap<String, f64> = SymbolicModel::parameter_values(&spec)
         .into_iter()
         .map(|(s, x)| (s.name().to_string(), x))
@@ -49,7 +50,7 @@ fn models() -> [(Convention, SymbolicModel); 2] {
     Convention::ALL.map(|c| {
         (
             c,
-            derive(&paper_spec(&Params::default(), c)).expect("exact class"),
+            derive(&RobotSpec::five_link(&Params::default(), c)).expect("exact class"),
         )
     })
 }
@@ -107,7 +108,7 @@ proptest! {
             check("D", matrix(&sym.torque_map, &v), robot.torque_map().transpose().as_slice().to_vec());
             check("T", vec![eval(&sym.kinetic, &v)], vec![robot.kinetic_energy(&q, &dq)]);
             check("V", vec![eval(&sym.potential, &v)], vec![robot.potential_energy(&q)]);
-            let foot = &sym.points[0];
+            let foot = sym.point("swing ankle").expect("the foot");
             check("foot", vector(&foot.position, &v), robot.foot(&q).as_slice().to_vec());
             let j: Vec<f64> = foot.jacobian.iter().flat_map(|row| vector(row, &v)).collect();
             check("J", j, robot.foot_jacobian(&q).transpose().as_slice().to_vec());
@@ -217,21 +218,21 @@ fn the_papers_entries_in_its_symbols() {
         "corrected h13"
     );
     assert_eq!(
-        sym.points[0].position[0],
+        sym.point("swing ankle").expect("the foot").position[0],
         p("l1*cos(th1) + l2*cos(th2) - l4*cos(th4) - l5*cos(th5)")
     );
 }
 
 #[test]
 fn outside_the_class_names_the_key() {
-    let mut spec = paper_spec(&Params::default(), Convention::Printed);
+    let mut spec = RobotSpec::five_link(&Params::default(), Convention::Printed);
     spec.links[2].com.expr = "sqrt(k3)".into();
     let err = derive(&spec).unwrap_err().to_string();
     assert_eq!(
         err,
         "link[2].com: not in the exact class: the function `sqrt`"
     );
-    let mut spec = paper_spec(&Params::default(), Convention::Printed);
+    let mut spec = RobotSpec::five_link(&Params::default(), Convention::Printed);
     spec.links[1].angle = model::spec::Angle::Relative {
         positive: model::spec::Sense::Ccw,
         offset: model::spec::Quantity::number(0.3),

@@ -8,7 +8,8 @@
 //!   known at compile time, no heap: the hot path (M, H, G, D, T, V, forward and inverse
 //!   dynamics, sites).
 //! * [`FloatingModel`]: the same robot with its root point free, coordinates (q, x, y).
-//! * [`RobotSpec::five_link`](crate::spec::RobotSpec::five_link): the paper's biped as a spec.
+//! * [`RobotSpec::five_link`](crate::spec::RobotSpec::five_link) (outside this module, shared
+//!   with the symbolic route): the paper's biped as a spec.
 //!
 //! Coordinates are the spec's: q_i belongs to link i, in file order, and the equations of
 //! motion are M(q) q̈ + C(q, q̇) q̇ + G(q) = D u.
@@ -55,7 +56,6 @@ pub mod ad;
 mod coefficients;
 mod dynamic;
 mod error;
-mod five_link;
 mod fixed;
 mod floating;
 mod kernel;

@@ -1,15 +1,37 @@
-//! The paper's five-link biped as a [`RobotSpec`], so that the general model can be checked
-//! against the closed form of [`crate::Robot`].
+//! The paper's five-link biped as a [`RobotSpec`], in the paper's symbols: the one description
+//! both the symbolic route ([`crate::symbolic::derive`], the ledger's exact verdicts) and the
+//! general model ([`crate::tree::Model`], the walking layer) start from. The robot files
+//! `robots/arous-boubaker-2014.toml` and `-hanging.toml` write the same robot as data
+//! (`tests/robot_files_model.rs` checks that they agree).
 
 use crate::params::{Convention, Params};
 use crate::spec::{
     Actuator, Angle, Axis, Body, Link, Parameter, Point, Quantity, RobotSpec, Sense, Walking,
 };
 
-fn symbol(name: &str, value: f64) -> Quantity {
+/// The names of the five links, in the spec's order (link i carries coordinate `th{i+1}`).
+const LINKS: [&str; 5] = [
+    "stance shank",
+    "stance thigh",
+    "torso",
+    "swing thigh",
+    "swing shank",
+];
+
+/// The point at the far end of each link, in the same order (the swing ankle is h(θ) of (1)).
+const POINTS: [&str; 5] = [
+    "stance knee",
+    "hip",
+    "torso tip",
+    "swing knee",
+    "swing ankle",
+];
+
+/// The quantity written as the expression `expr` (in the parameters' symbols) with `value`.
+fn symbol(expr: &str, value: f64) -> Quantity {
     Quantity {
         value,
-        expr: name.to_owned(),
+        expr: expr.to_owned(),
     }
 }
 
@@ -17,16 +39,20 @@ impl RobotSpec {
     /// The five-link biped of Arous & Boubaker (2014) with parameters `params` (Table 1 by
     /// default) under `convention`, in the paper's symbols.
     ///
-    /// * Parameters `m1..m5`, `l1..l5`, `k1..k5`, `I1..I5` and `g`, with `params`' values;
-    ///   coordinates `theta1..theta5`, all absolute: stance shank, stance thigh and torso from
-    ///   `+x` counter-clockwise (φ = θ); the swing thigh and shank from `-x`, clockwise under
+    /// * Parameters `m1..m5`, `l1..l5`, `k1..k5`, `I1..I5` and `g`, each a plain number (the
+    ///   value of `params`), as a robot file's `[parameters]` are: every other quantity is
+    ///   written in these symbols, so that [`crate::symbolic::derive`] gives expressions in
+    ///   them and the numeric routes their values.
+    /// * Coordinates `th1..th5`, all absolute: stance shank, stance thigh and torso from `+x`
+    ///   counter-clockwise (φ = θ); the swing thigh and shank from `-x`, clockwise under
     ///   [`Convention::Printed`] (φ = π − θ, direction (−cos θ, sin θ)) and counter-clockwise
     ///   under [`Convention::Hanging`] (φ = π + θ, direction −(cos θ, sin θ)).
     /// * Tree: shank → thigh (at `l1`) → torso and swing thigh (both at the hip, `l2`);
     ///   swing thigh → swing shank (at `l4`). Centres of mass from each link's proximal
-    ///   joint: `k1`, `k2`, `k3`, `l4 - k4`, `l5 - k5` (k_i is measured from the joint farther
-    ///   from the hip).
-    /// * Points `stance knee`, `hip`, `torso tip`, `swing knee`, `swing ankle` (h(θ) of (1)).
+    ///   joint: `k1`, `k2`, `k3`, `l4 - k4`, `l5 - k5` (Table 1's k_i is measured from the
+    ///   joint farther from the hip).
+    /// * Points at each link's far end: `stance knee`, `hip`, `torso tip`, `swing knee`,
+    ///   `swing ankle` (h(θ) of (1)), in that order.
     /// * Actuators `U1..U5` between ground–stance shank, stance shank–thigh, stance
     ///   thigh–torso, torso–swing thigh, swing thigh–swing shank, counter-clockwise on the
     ///   second body: D is the D_true of [`crate::Robot::torque_map`].
@@ -48,24 +74,17 @@ impl RobotSpec {
             ("I", &p.inertia),
         ] {
             for (i, &value) in values.iter().enumerate() {
-                let name = format!("{prefix}{}", i + 1);
                 parameters.push(Parameter {
-                    quantity: symbol(&name, value),
-                    name,
+                    name: format!("{prefix}{}", i + 1),
+                    quantity: Quantity::number(value),
                 });
             }
         }
         parameters.push(Parameter {
             name: "g".into(),
-            quantity: symbol("g", p.gravity),
+            quantity: Quantity::number(p.gravity),
         });
-        let names = [
-            "stance shank",
-            "stance thigh",
-            "torso",
-            "swing thigh",
-            "swing shank",
-        ];
+        let (l, k) = (&p.length, &p.com);
         // (parent, at, axis, sense, com along the link from its proximal joint)
         let tree = [
             (
@@ -73,75 +92,63 @@ impl RobotSpec {
                 Quantity::zero(),
                 Axis::PosX,
                 Sense::Ccw,
-                symbol("k1", p.com[0]),
+                symbol("k1", k[0]),
             ),
             (
                 Some(0),
-                symbol("l1", p.length[0]),
+                symbol("l1", l[0]),
                 Axis::PosX,
                 Sense::Ccw,
-                symbol("k2", p.com[1]),
+                symbol("k2", k[1]),
             ),
             (
                 Some(1),
-                symbol("l2", p.length[1]),
+                symbol("l2", l[1]),
                 Axis::PosX,
                 Sense::Ccw,
-                symbol("k3", p.com[2]),
+                symbol("k3", k[2]),
             ),
             (
                 Some(1),
-                symbol("l2", p.length[1]),
+                symbol("l2", l[1]),
                 Axis::NegX,
                 swing,
-                Quantity {
-                    value: p.length[3] - p.com[3],
-                    expr: "l4 - k4".into(),
-                },
+                symbol("l4 - k4", l[3] - k[3]),
             ),
             (
                 Some(3),
-                symbol("l4", p.length[3]),
+                symbol("l4", l[3]),
                 Axis::NegX,
                 swing,
-                Quantity {
-                    value: p.length[4] - p.com[4],
-                    expr: "l5 - k5".into(),
-                },
+                symbol("l5 - k5", l[4] - k[4]),
             ),
         ];
         let links = tree
             .into_iter()
             .enumerate()
             .map(|(i, (parent, at, from, positive, com))| Link {
-                name: names[i].into(),
+                name: LINKS[i].into(),
                 parent,
                 at,
-                coordinate: format!("theta{}", i + 1),
+                coordinate: format!("th{}", i + 1),
                 angle: Angle::Absolute { from, positive },
-                length: symbol(&format!("l{}", i + 1), p.length[i]),
+                length: symbol(&format!("l{}", i + 1), l[i]),
                 com,
                 com_across: Quantity::zero(),
                 mass: symbol(&format!("m{}", i + 1), p.mass[i]),
                 inertia: symbol(&format!("I{}", i + 1), p.inertia[i]),
             })
             .collect();
-        let points = [
-            "stance knee",
-            "hip",
-            "torso tip",
-            "swing knee",
-            "swing ankle",
-        ]
-        .into_iter()
-        .enumerate()
-        .map(|(i, name)| Point {
-            name: name.into(),
-            link: i,
-            at: symbol(&format!("l{}", i + 1), p.length[i]),
-            across: Quantity::zero(),
-        })
-        .collect();
+        let points = POINTS
+            .into_iter()
+            .enumerate()
+            .map(|(i, name)| Point {
+                name: name.into(),
+                link: i,
+                at: symbol(&format!("l{}", i + 1), l[i]),
+                across: Quantity::zero(),
+            })
+            .collect();
         let joints = [
             [Body::Ground, Body::Link(0)],
             [Body::Link(0), Body::Link(1)],
