@@ -1,5 +1,5 @@
 //! `fivelink verify`: checks every paper under `derivations/` (or one, `--derivations DIR`)
-//! with [`report::pipeline::verify_paper`] (every own check, the ledger of printed claims, the
+//! with [`report::pipeline::verify_loaded`] (every own check, the ledger of printed claims, the
 //! figures), writes one report per paper to `OUT/<paper>/` (summary.json, REPORT.md,
 //! index.html, errata.tex, SVG figures) and the index of `OUT` (index.html, README.md) — and
 //! runs the regression gate against each paper's `OUT/<paper>/baseline.json` (`--check`), the
@@ -101,6 +101,16 @@ pub fn paper_dirs(arg: Option<&Path>) -> Result<Vec<PathBuf>, CliError> {
     Ok(dirs)
 }
 
+/// A paper's checker refused an input (named as its flag), or failed.
+fn paper_run_error(e: report::pipeline::PaperRunError) -> CliError {
+    match e {
+        report::pipeline::PaperRunError::Input { what, message } => {
+            CliError::Input(format!("--{what}: {message}"))
+        }
+        report::pipeline::PaperRunError::Pipeline(e) => pipeline_error(e),
+    }
+}
+
 /// The papers' folder names, for messages.
 fn names(papers: &[ledger::paper::Paper]) -> String {
     papers
@@ -141,18 +151,13 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
         }
     }
     let five_link = |p: &ledger::paper::Paper| p.checker == ledger::paper::Checker::FiveLinkGait;
-    if args.case.is_some() && !papers.iter().any(five_link) {
+    if let [paper] = papers.as_slice() {
+        report::pipeline::accepts(paper, args.case.is_some(), args.robot.is_some())
+            .map_err(paper_run_error)?;
+    } else if args.case.is_some() && !papers.iter().any(five_link) {
         return Err(CliError::Input(format!(
             "--case: {} is checked on a robot file, not on a five-link case",
             names(&papers)
-        )));
-    }
-    if args.robot.is_some()
-        && let Some(p) = papers.iter().find(|p| five_link(p))
-    {
-        return Err(CliError::Input(format!(
-            "--robot: {} is checked on a five-link case, whose robot is the case's `[robot]`; a robot file applies to derivations with checker = \"robot\"",
-            p.name
         )));
     }
     let case = match &args.case {
@@ -201,8 +206,9 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
     let results: Vec<_> = std::thread::scope(|s| {
         let handles: Vec<_> = dirs
             .iter()
+            .zip(&papers)
             .zip(&inputs)
-            .map(|(d, i)| s.spawn(move || report::pipeline::verify_paper(d, i, &opts)))
+            .map(|((d, p), i)| s.spawn(move || report::pipeline::verify_loaded(p, d, i, &opts)))
             .collect();
         handles
             .into_iter()
@@ -214,12 +220,7 @@ pub fn run(args: &VerifyArgs) -> Result<u8, CliError> {
     });
     let mut verified = Vec::with_capacity(dirs.len());
     for (d, r) in dirs.iter().zip(results) {
-        let v = r?.map_err(|e| match e {
-            report::pipeline::PaperRunError::Input { what, message } => {
-                CliError::Input(format!("--{what}: {message}"))
-            }
-            report::pipeline::PaperRunError::Pipeline(e) => pipeline_error(e),
-        })?;
+        let v = r?.map_err(paper_run_error)?;
         verified.push((d.clone(), v));
     }
 

@@ -124,7 +124,16 @@ pub fn compute(case: &gait::Case, ledger: &ledger::Ledger) -> Result<Outcome, Er
 /// `derivations/arous-boubaker-2014`), runs every check and figure for `case`
 /// ([`compute`]) and assembles the report document.
 pub fn run(case: &gait::Case, derivations: &Path, opts: &Options) -> Result<Verified, Error> {
-    let paper = ledger::paper::load(derivations)?;
+    run_loaded(ledger::paper::load(derivations)?, case, derivations, opts)
+}
+
+/// [`run`] for a `paper` already read from the folder `derivations`.
+pub fn run_loaded(
+    paper: ledger::paper::Paper,
+    case: &gait::Case,
+    derivations: &Path,
+    opts: &Options,
+) -> Result<Verified, Error> {
     let ledger = ledger::load(derivations)?;
     let outcome = compute(case, &ledger)?;
     let summary_json = outcome.summary.to_json_string(&opts.format);

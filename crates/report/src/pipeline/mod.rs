@@ -156,40 +156,61 @@ pub enum PaperRunError {
     Pipeline(#[from] Error),
 }
 
-/// Reads the folder's `paper.toml` and runs its checker: [`five_link::run`] on the case, or
-/// [`robot::run`] on the robot file.
+/// Whether the checker of `paper` takes a case (`case`) and a robot file (`robot`) when
+/// they are given: a robot file only for a robot paper, a case only for the five-link paper.
+pub fn accepts(paper: &ledger::paper::Paper, case: bool, robot: bool) -> Result<(), PaperRunError> {
+    match &paper.checker {
+        ledger::paper::Checker::FiveLinkGait if robot => Err(PaperRunError::Input {
+            what: "robot",
+            message: format!(
+                "{} is checked on a five-link case, whose robot is the case's `[robot]`; a robot file applies to derivations with checker = \"robot\"",
+                paper.name
+            ),
+        }),
+        ledger::paper::Checker::Robot { .. } if case => Err(PaperRunError::Input {
+            what: "case",
+            message: format!(
+                "{} is checked on a robot file, not on a five-link case",
+                paper.name
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// Reads the folder's `paper.toml` and runs its checker ([`verify_loaded`]).
 pub fn verify_paper(
     derivations: &Path,
     inputs: &Inputs<'_>,
     opts: &Options,
 ) -> Result<Verified, PaperRunError> {
     let paper = ledger::paper::load(derivations).map_err(Error::from)?;
+    verify_loaded(&paper, derivations, inputs, opts)
+}
+
+/// Runs the checker of `paper` (read from the folder `derivations`) after [`accepts`]:
+/// [`five_link::run_loaded`] on the case, or [`robot::run`] on the robot file.
+pub fn verify_loaded(
+    paper: &ledger::paper::Paper,
+    derivations: &Path,
+    inputs: &Inputs<'_>,
+    opts: &Options,
+) -> Result<Verified, PaperRunError> {
+    accepts(paper, inputs.case.is_some(), inputs.robot.is_some())?;
     match &paper.checker {
         ledger::paper::Checker::FiveLinkGait => {
-            if inputs.robot.is_some() {
-                return Err(PaperRunError::Input {
-                    what: "robot",
-                    message: format!(
-                        "{} is checked on a five-link case, whose robot is the case's `[robot]`; a robot file applies to derivations with checker = \"robot\"",
-                        paper.name
-                    ),
-                });
-            }
             let default = gait::Case::default();
-            Ok(run(inputs.case.unwrap_or(&default), derivations, opts)?)
+            let case = inputs.case.unwrap_or(&default);
+            Ok(five_link::run_loaded(
+                paper.clone(),
+                case,
+                derivations,
+                opts,
+            )?)
         }
         ledger::paper::Checker::Robot { robot } => {
-            if inputs.case.is_some() {
-                return Err(PaperRunError::Input {
-                    what: "case",
-                    message: format!(
-                        "{} is checked on a robot file, not on a five-link case",
-                        paper.name
-                    ),
-                });
-            }
             let file = inputs.robot.unwrap_or(robot);
-            Ok(robot::run(&paper, derivations, file, opts)?)
+            Ok(robot::run(paper, derivations, file, opts)?)
         }
     }
 }
