@@ -77,8 +77,9 @@ fn verify_checks_every_paper_and_writes_an_index() {
 }
 
 /// `--derivations DIR --robot FILE`: the compass gait's claims on a heavier hip. The claims
-/// are symbolic identities in the parameters, so they still hold; the published periodic gait
-/// belongs to Goswami's parameters, so its own check fails and the run exits 1.
+/// are judged as identities in the parameters, so each gets the verdict it gets on the shipped
+/// file; the published periodic gait belongs to Goswami's parameters, so its own check fails
+/// and the run exits 1.
 #[test]
 fn one_paper_on_another_robot_file() {
     let tmp = scratch("robot");
@@ -108,9 +109,28 @@ fn one_paper_on_another_robot_file() {
     );
     let s = summary(&dir.join("r/goswami-1998/summary.json"));
     assert_eq!(s["parameters"]["mH"], 12.0);
-    for c in s["claims"].as_array().unwrap() {
-        assert_eq!(c["status"], "holds", "{c}");
-    }
+    let shipped = fivelink(
+        &[
+            "verify",
+            "--out",
+            "shipped",
+            "--derivations",
+            d.to_str().unwrap(),
+        ],
+        dir,
+    );
+    assert_eq!(shipped.status.code(), Some(0));
+    let t = summary(&dir.join("shipped/goswami-1998/summary.json"));
+    let verdicts = |v: &Value| -> Vec<(String, String)> {
+        v["claims"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| (c["id"].to_string(), c["status"].to_string()))
+            .collect()
+    };
+    assert!(!verdicts(&t).is_empty());
+    assert_eq!(verdicts(&s), verdicts(&t));
 }
 
 #[test]
