@@ -641,8 +641,13 @@ fn write_latex(node: &Node, names: &Names, out: &mut String) {
         Node::Pow(s, 1) => out.push_str(&names.latex(s)),
         Node::Pow(s, e) => {
             let base = names.latex(s);
-            // x_{1}^{2}: a subscripted base takes the exponent directly.
-            out.push_str(&format!("{base}^{{{e}}}"));
+            // x_{1}^{2}: a subscripted base takes the exponent directly; one with a
+            // superscript of its own (Q^{+}) is braced, or TeX sees a double superscript.
+            if base.contains('^') {
+                out.push_str(&format!("{{{base}}}^{{{e}}}"));
+            } else {
+                out.push_str(&format!("{base}^{{{e}}}"));
+            }
         }
         Node::Prod(factors) => {
             for (i, f) in factors.iter().enumerate() {

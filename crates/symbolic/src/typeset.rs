@@ -9,11 +9,18 @@
 //! printed formula need not be in the exact class. The renderers add no brackets the text
 //! did not have, except around a negated or compound base of a power (exmex reads `-x^2` as
 //! (−x)², and so it prints).
+//!
+//! A name prints as [`Names`] says; [`symbol`] reads a name's printed symbol from LaTeX
+//! (`Q^{+}`), for names whose display comes from data. A symbol with a superscript of its own
+//! is braced under an inverse (`{Q^{+}}^{-1}`).
 
 use crate::error::Error;
 use crate::print::{Names, latex_escape, xml_escape};
 use crate::symbol::Symbol;
 use crate::token::{Cursor, Grammar, Tok, expr, read, syntax};
+
+mod symbol;
+pub use symbol::symbol;
 
 /// A formula as written.
 #[derive(Clone, Debug, PartialEq)]
@@ -306,6 +313,11 @@ fn call_latex(f: &str, arg: &Syntax, names: &Names, out: &mut String) {
         "exp" => out.push_str(&format!("e^{{{inner}}}")),
         "sqrt" => out.push_str(&format!("\\sqrt{{{inner}}}")),
         "abs" => out.push_str(&format!("\\lvert {inner} \\rvert")),
+        // A symbol that has a superscript of its own (Q^{+}) is braced: `Q^{+}^{-1}` is a
+        // double superscript to TeX.
+        "inv" if matches!(unwrap(arg), Syntax::Sym(_)) && inner.contains('^') => {
+            out.push_str(&format!("{{{inner}}}^{{-1}}"));
+        }
         "inv" if matches!(unwrap(arg), Syntax::Sym(_)) => out.push_str(&format!("{inner}^{{-1}}")),
         "inv" => out.push_str(&format!("({inner})^{{-1}}")),
         "sin" | "cos" | "tan" | "sinh" | "cosh" | "tanh" | "ln" | "log" => {
