@@ -12,6 +12,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
+use symbolic::print::Glyph;
 
 use crate::expr::{Expr, ExprError, Literal, MatExpr};
 use crate::registry::Registry;
@@ -114,6 +115,9 @@ pub struct Auxiliary {
     pub cols: usize,
     /// The entries, row-major (one for a scalar).
     pub entries: Vec<Expr>,
+    /// How its id prints in a typeset formula (`symbol = "Q^{+}"`, read by
+    /// [`symbolic::typeset::symbol`]); `None`: by the default rule (`\mathit{Qp}`).
+    pub symbol: Option<Glyph>,
     /// What it is.
     pub note: Option<String>,
 }
@@ -189,6 +193,24 @@ pub enum LedgerError {
     /// A robot file's claims cannot be checked (its vocabulary, model or truth).
     #[error(transparent)]
     Robot(#[from] crate::robot::RobotError),
+    /// A `symbol` key that cannot be used: its value is no symbol's LaTeX (empty, not a
+    /// string, outside the notation of [`symbolic::typeset::symbol`]), or it is given to a
+    /// table that defines no name of the formulas (a `[[claim]]`). Unlike a claim that does
+    /// not load, this stops loading: the report would print a formula in a notation nobody
+    /// wrote.
+    #[error("{file}:{line}: {table} `{id}`: symbol: {message}")]
+    Symbol {
+        /// The file.
+        file: String,
+        /// 1-based line of the table.
+        line: usize,
+        /// `auxiliary` or `claim`.
+        table: &'static str,
+        /// The table's id (`<missing id>` if it has none).
+        id: String,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 #[derive(Deserialize)]
@@ -228,6 +250,8 @@ struct RawAux {
     expr: toml::Value,
     note: Option<String>,
 }
+// (`symbol` is taken out of the table before it is read into `RawAux`: a bad one stops
+// loading, see `read_symbol`.)
 
 fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())]
@@ -445,8 +469,8 @@ pub struct Loaded {
 pub fn parse_str(text: &str, file: &Path, reg: &Registry) -> Result<Loaded, LedgerError> {
     let raw = read_raw(text, file)?;
     let mut out = Loaded::default();
-    parse_auxiliary(&raw, reg, &mut out);
-    parse_claims(raw, reg, &mut out);
+    parse_auxiliary(&raw, reg, &mut out)?;
+    parse_claims(raw, reg, &mut out)?;
     check_references(&mut out);
     Ok(out)
 }
@@ -470,18 +494,52 @@ fn read_raw(text: &str, file: &Path) -> Result<RawText, LedgerError> {
     })
 }
 
+/// The `symbol` of an `[[auxiliary]]` table, read (see [`LedgerError::Symbol`]).
+fn read_symbol(
+    value: &toml::Value,
+    file: &Path,
+    line: usize,
+    id: &str,
+) -> Result<Glyph, LedgerError> {
+    let fail = |message: String| LedgerError::Symbol {
+        file: file.display().to_string(),
+        line,
+        table: "auxiliary",
+        id: id.to_string(),
+        message,
+    };
+    let text = value.as_str().ok_or_else(|| {
+        fail(format!(
+            "must be a string of LaTeX (e.g. \"Q^{{+}}\"), found {}",
+            value.type_str()
+        ))
+    })?;
+    if text.trim().is_empty() {
+        return Err(fail(
+            "is empty; give the name's printed form in LaTeX (e.g. \"Q^{+}\") or leave the key out"
+                .into(),
+        ));
+    }
+    symbolic::typeset::symbol(text).map_err(|e| fail(format!("\"{text}\" {e}")))
+}
+
 /// Reads the `[[auxiliary]]` tables of one file into `out` (before any claim, so that every
-/// claim of every file can use every named matrix).
-fn parse_auxiliary(raw: &RawText, reg: &Registry, out: &mut Loaded) {
+/// claim of every file can use every named matrix). A bad `symbol` stops loading; any other
+/// error of a table is kept in `out.errors`.
+fn parse_auxiliary(raw: &RawText, reg: &Registry, out: &mut Loaded) -> Result<(), LedgerError> {
     let file = &raw.file;
     for sp in &raw.raw.auxiliary {
         let line = line_of(&raw.text, sp.span().start);
-        let table = sp.get_ref().clone();
+        let mut table = sp.get_ref().clone();
         let id = table
             .get("id")
             .and_then(|v| v.as_str())
             .unwrap_or("<missing id>")
             .to_string();
+        let symbol = table
+            .remove("symbol")
+            .map(|v| read_symbol(&v, file, line, &id))
+            .transpose()?;
         let fail = |message: String| ClaimError {
             file: file.display().to_string(),
             line,
@@ -538,14 +596,18 @@ fn parse_auxiliary(raw: &RawText, reg: &Registry, out: &mut Loaded) {
                 rows,
                 cols,
                 entries,
+                symbol,
                 note: a.note,
             });
         }
     }
+    Ok(())
 }
 
-/// Reads the `[[claim]]` tables of one file into `out` (ids unique across `out`).
-fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) {
+/// Reads the `[[claim]]` tables of one file into `out` (ids unique across `out`). A claim
+/// with a `symbol` key stops loading ([`LedgerError::Symbol`]): a claim is no name of the
+/// formulas, its formulas print the names they use.
+fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) -> Result<(), LedgerError> {
     let literals: Vec<Literal> = out.auxiliary.iter().map(Auxiliary::literal).collect();
     let vocab = Vocabulary {
         reg,
@@ -555,6 +617,20 @@ fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) {
     let elsewhere = out.claims.len();
     for sp in raw.raw.claim {
         let line = line_of(&raw.text, sp.span().start);
+        if sp.get_ref().contains_key("symbol") {
+            return Err(LedgerError::Symbol {
+                file: file.display().to_string(),
+                line,
+                table: "claim",
+                id: sp
+                    .get_ref()
+                    .get("id")
+                    .and_then(|v| v.as_str())
+                    .unwrap_or("<missing id>")
+                    .to_string(),
+                message: "a claim defines no name its formulas print; give `symbol` to the [[auxiliary]] whose id the formulas use".into(),
+            });
+        }
         match claim_from(sp.into_inner(), file, line, vocab) {
             Ok(c) => {
                 if let Some(k) = out.claims.iter().position(|o| o.id == c.id) {
@@ -575,6 +651,7 @@ fn parse_claims(raw: RawText, reg: &Registry, out: &mut Loaded) {
             Err(e) => out.errors.push(e),
         }
     }
+    Ok(())
 }
 
 /// Moves every claim for which `refused` gives a message into the errors (in claim order).
@@ -638,10 +715,10 @@ pub fn load_dir(dir: &Path, reg: &Registry) -> Result<Loaded, LedgerError> {
     }
     let mut all = Loaded::default();
     for r in &raws {
-        parse_auxiliary(r, reg, &mut all);
+        parse_auxiliary(r, reg, &mut all)?;
     }
     for r in raws {
-        parse_claims(r, reg, &mut all);
+        parse_claims(r, reg, &mut all)?;
     }
     check_references(&mut all);
     Ok(all)

@@ -52,8 +52,8 @@ pub struct Ledger {
 }
 
 /// Loads every `*.toml` claims file in `dir`. Claims with errors are kept as
-/// [`ClaimError`]s (reported by [`Ledger::check`]); only unreadable files or invalid TOML
-/// are a [`LedgerError`].
+/// [`ClaimError`]s (reported by [`Ledger::check`]); only unreadable files, invalid TOML or
+/// a bad `symbol` key ([`LedgerError::Symbol`]) are a [`LedgerError`].
 pub fn load(dir: impl AsRef<Path>) -> Result<Ledger, LedgerError> {
     Ok(Ledger::from_loaded(data::load_dir(
         dir.as_ref(),
@@ -186,13 +186,14 @@ impl Ledger {
         let five_link = model
             .as_ref()
             .map(|(model, reading)| exact::FiveLink { model, reading });
+        let names = typeset::with_symbols(typeset::names(), &self.auxiliary);
         let claims = verdict::claim_results(
             &self.claims,
             &self.defs,
             truth,
             reg,
             five_link.as_ref().map(|f| f as &dyn exact::ExactTruth),
-            &typeset::names(),
+            &|_| &names,
         );
         LedgerReport {
             claims,

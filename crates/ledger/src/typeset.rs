@@ -6,7 +6,7 @@ use serde::Serialize;
 use symbolic::print::{self, Names, Style};
 use symbolic::typeset::{self, parse_syntax};
 
-use crate::data::Body;
+use crate::data::{Auxiliary, Body};
 
 /// One formula, typeset.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -151,6 +151,15 @@ pub fn names() -> Names {
         n = n.whole(name, text, latex, &mathml);
     }
     n
+}
+
+/// `names` with every auxiliary that has a `symbol` printed as it (`Qp` as Q⁺): a name
+/// the claims file defines prints as the claims file says.
+pub fn with_symbols(names: Names, auxiliary: &[Auxiliary]) -> Names {
+    auxiliary.iter().fold(names, |n, a| match &a.symbol {
+        Some(g) => n.whole(&a.id, &g.text, &g.latex, &g.mathml),
+        None => n,
+    })
 }
 
 /// Rows of a target of `shape` from its entries (row-major).

@@ -5,7 +5,7 @@
 //! [`crate::RobotLedger`].
 
 use crate::check::{self, Status, TruthSource, judge};
-use crate::data::Claim;
+use crate::data::{At, Claim};
 use crate::eval::Definitions;
 use crate::exact::{self, ExactTruth};
 use crate::registry::Registry;
@@ -15,19 +15,21 @@ use symbolic::print::Names;
 
 /// Judges every claim against `truth` (sampled) and, where `exact` is given and the claim is
 /// in the exact class, exactly; `reg` is the registry the claims were read against, `names`
-/// how its symbols are typeset.
-pub(crate) fn claim_results(
+/// how its symbols are typeset in a claim judged where its `at` says (a robot file's state
+/// before an impact prints θ̇⁻ at heel strike).
+pub(crate) fn claim_results<'n>(
     claims: &[Claim],
     defs: &Definitions,
     truth: &dyn TruthSource,
     reg: &Registry,
     exact: Option<&dyn ExactTruth>,
-    names: &Names,
+    names: &dyn Fn(At) -> &'n Names,
 ) -> Vec<ClaimResult> {
     let readings = truth.readings();
     let style = exact.map(ExactTruth::style);
     let mut out = Vec::with_capacity(claims.len());
     for c in claims {
+        let names = names(c.at);
         let base = judge(c, &c.printed, claims, defs, truth, 0, reg);
         let mut tried = vec![ReadingResidual {
             reading: String::new(),

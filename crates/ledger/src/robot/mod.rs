@@ -9,6 +9,7 @@
 //!   map, at seeded random points with perturbed parameters ([`sample`]) or at heel-strike
 //!   configurations ([`heel_strike`]).
 //! * [`exact`]: the exact truth, from `model::symbolic::derive` (derived once per ledger).
+//! * [`notation`]: how the vocabulary is typeset (θs, θ̇⁻, θ⁺ at heel strike).
 //!
 //! [`RobotLedger::check`] judges every claim by sampling and, where it is in the exact class,
 //! exactly, with the five-link ledger's residual, tolerance and report
@@ -17,6 +18,7 @@
 
 pub mod exact;
 pub mod heel_strike;
+pub mod notation;
 pub mod sample;
 pub mod truth;
 pub mod vocabulary;
@@ -83,8 +85,9 @@ impl RobotLedger {
     /// Loads every `*.toml` claims file of `dir` (except `paper.toml`, which names the robot
     /// file and is read by the caller) against the vocabulary of `spec`, derives the model
     /// symbolically and samples the truth (default [`RobotSampling`]). Claims with errors
-    /// are kept as [`ClaimError`]s (file, line, id); an unreadable file, invalid TOML or a
-    /// robot whose vocabulary or model cannot be built is a [`LedgerError`].
+    /// are kept as [`ClaimError`]s (file, line, id); an unreadable file, invalid TOML, a bad
+    /// `symbol` key or a robot whose vocabulary or model cannot be built is a
+    /// [`LedgerError`].
     pub fn load(dir: &Path, spec: &RobotSpec) -> Result<RobotLedger, LedgerError> {
         RobotLedger::load_with(dir, spec, &RobotSampling::default())
     }
@@ -181,13 +184,22 @@ impl RobotLedger {
             model: &self.model,
             grouping: exact::mass_symbols(&self.spec),
         };
+        let symbols =
+            |at| crate::typeset::with_symbols(notation::names_at(&self.spec, at), &self.auxiliary);
+        let (random, heel_strike) = (symbols(At::Random), symbols(At::HeelStrike));
         let claims = verdict::claim_results(
             &self.claims,
             &self.defs,
             &self.truth,
             &self.vocabulary.registry,
             Some(&exact),
-            &vocabulary::names(&self.spec),
+            &|at| {
+                if at == At::HeelStrike {
+                    &heel_strike
+                } else {
+                    &random
+                }
+            },
         );
         LedgerReport {
             claims,

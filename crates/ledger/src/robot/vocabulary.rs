@@ -31,7 +31,6 @@ use std::collections::HashMap;
 use model::spec::RobotSpec;
 
 use crate::registry::{Kind, Registry};
-use crate::typeset::{dotted, sub};
 
 /// Why a robot file's vocabulary cannot be built.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -355,77 +354,4 @@ pub fn build(spec: &RobotSpec) -> Result<Vocabulary, VocabularyError> {
         registry: b.registry,
         quantities: b.quantities,
     })
-}
-
-/// How a robot file's symbols are typeset: a coordinate `th<index>` as θ with that index
-/// (`ths` θs, `thns` θns; `dths` θ̇s, `ddths` θ̈s), `dG<i>_d<coordinate>` as ∂G_i/∂q, and a
-/// parameter of the form lowercase-then-uppercase as a subscripted letter (`mH` m_H); every
-/// other name by the default rule (trailing digits as a subscript, Greek names as letters).
-pub fn names(spec: &RobotSpec) -> symbolic::print::Names {
-    let mut n = symbolic::print::Names::default()
-        .glyph("th", "θ", "\\theta")
-        .velocity_prefix("d");
-    let mut coordinate_math = Vec::new();
-    for c in spec.coordinates() {
-        let typeset = c
-            .strip_prefix("th")
-            .filter(|rest| !rest.is_empty() && rest.chars().all(|ch| ch.is_ascii_alphanumeric()));
-        let Some(index) = typeset else {
-            coordinate_math.push((
-                c.to_string(),
-                c.to_string(),
-                c.to_string(),
-                format!("<mi>{c}</mi>"),
-            ));
-            continue;
-        };
-        let theta = "<mi>θ</mi>";
-        for (dots, prefix, text, latex) in [
-            (0, "", "θ", "\\theta"),
-            (1, "d", "θ̇", "\\dot{\\theta}"),
-            (2, "dd", "θ̈", "\\ddot{\\theta}"),
-        ] {
-            n = n.whole(
-                &format!("{prefix}{c}"),
-                &format!("{text}{index}"),
-                &format!("{latex}_{{{index}}}"),
-                &sub(&dotted(theta, dots), &format!("<mi>{index}</mi>")),
-            );
-        }
-        coordinate_math.push((
-            c.to_string(),
-            format!("θ{index}"),
-            format!("\\theta_{{{index}}}"),
-            sub(theta, &format!("<mi>{index}</mi>")),
-        ));
-    }
-    for i in 1..=spec.dof() {
-        for (c, text, latex, mathml) in &coordinate_math {
-            n = n.whole(
-                &format!("dG{i}_d{c}"),
-                &format!("∂G{i}/∂{text}"),
-                &format!("\\frac{{\\partial G_{{{i}}}}}{{\\partial {latex}}}"),
-                &format!(
-                    "<mfrac><mrow><mo>∂</mo>{}</mrow><mrow><mo>∂</mo>{mathml}</mrow></mfrac>",
-                    sub("<mi>G</mi>", &format!("<mn>{i}</mn>"))
-                ),
-            );
-        }
-    }
-    for p in &spec.parameters {
-        let split = p
-            .name
-            .find(|ch: char| ch.is_ascii_uppercase())
-            .filter(|&k| k > 0 && p.name[..k].chars().all(|ch| ch.is_ascii_lowercase()));
-        if let Some(k) = split {
-            let (base, index) = p.name.split_at(k);
-            n = n.whole(
-                &p.name,
-                &format!("{base}{index}"),
-                &format!("{base}_{{{index}}}"),
-                &sub(&format!("<mi>{base}</mi>"), &format!("<mi>{index}</mi>")),
-            );
-        }
-    }
-    n
 }
