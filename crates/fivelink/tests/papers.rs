@@ -1,7 +1,8 @@
 //! `fivelink verify` over several papers: every folder of `derivations/` gets its report
 //! folder and the reports folder an index; `--derivations DIR --robot FILE` checks one paper on
-//! another robot file; inputs a paper's checker does not take, and a bad `paper.toml`, are
-//! input errors (exit 2) naming the argument or key.
+//! another robot file; the compass gait's report prints Goswami's symbols (Q⁺, Q⁻, θ̇⁻);
+//! inputs a paper's checker does not take, a bad `paper.toml` and a bad `symbol` of a claims
+//! file are input errors (exit 2) naming the argument or key.
 
 mod common;
 
@@ -234,6 +235,96 @@ fn a_bad_paper_file_names_its_key() {
             dir,
         );
         assert_input_error(&o, key);
+    }
+    assert!(!dir.join("r").exists(), "nothing is written on bad input");
+}
+
+/// The compass gait's report prints the impact in Goswami's notation: `Qp`, `Qm` as their
+/// `symbol`s Q⁺, Q⁻ (derivations/goswami-1998/claims.toml), the velocities before the impact
+/// as θ̇⁻, in REPORT.md and as MathML in index.html, every `<math>` of which is well-formed XML.
+#[test]
+fn the_compass_gait_report_prints_goswamis_symbols() {
+    let tmp = scratch("symbols");
+    let dir = tmp.path();
+    let d = repo().join("derivations/goswami-1998");
+    let o = fivelink(
+        &["verify", "--out", "r", "--derivations", d.to_str().unwrap()],
+        dir,
+    );
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let md = std::fs::read_to_string(dir.join("r/goswami-1998/REPORT.md")).unwrap();
+    assert!(
+        md.contains("$P \\, {Q^{+}}^{-1} \\, Q^{-} \\, P \\, \\dot{\\theta}^{-}$"),
+        "{md}"
+    );
+    assert!(
+        !md.contains("\\mathit{Qp}") && !md.contains("\\mathit{dq}"),
+        "{md}"
+    );
+    let html = std::fs::read_to_string(dir.join("r/goswami-1998/index.html")).unwrap();
+    assert!(
+        html.contains("<msup><mi>Q</mi><mrow><mo>+</mo></mrow></msup>"),
+        "Q⁺ in index.html"
+    );
+    let maths: Vec<&str> = html
+        .split("<math ")
+        .skip(1)
+        .map(|m| &m[..m.find("</math>").expect("closed") + "</math>".len()])
+        .collect();
+    assert!(maths.len() >= 13, "{} formulas", maths.len());
+    for m in maths {
+        let xml = format!("<math {m}");
+        roxmltree::Document::parse(&xml).unwrap_or_else(|e| panic!("{e}: {xml}"));
+    }
+}
+
+/// A `symbol` that is no symbol's LaTeX stops `verify` with exit 2 and one line naming the
+/// file, the auxiliary and the key; nothing is written.
+#[test]
+fn a_bad_symbol_is_an_input_error() {
+    let tmp = scratch("bad-symbol");
+    let dir = tmp.path();
+    let paper = dir.join("p");
+    std::fs::create_dir(&paper).unwrap();
+    let claims =
+        std::fs::read_to_string(repo().join("derivations/goswami-1998/claims.toml")).unwrap();
+    let robot = robots_dir().join("compass-gait.toml");
+    std::fs::write(
+        paper.join("paper.toml"),
+        format!(
+            "title = \"T\"\nchecker = \"robot\"\nrobot = {:?}\n",
+            robot.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    for (bad, says) in [
+        ("symbol = \"\"", "auxiliary `Qp`: symbol: is empty"),
+        ("symbol = \"Q^{+\"", "auxiliary `Qp`: symbol: \"Q^{+\""),
+        (
+            "symbol = \"Q⁺\"",
+            "auxiliary `Qp`: symbol: \"Q⁺\" does not parse",
+        ),
+    ] {
+        let edited = claims.replace("symbol = \"Q^{+}\"", bad);
+        assert_ne!(edited, claims, "the shipped file gives Qp its symbol");
+        std::fs::write(paper.join("claims.toml"), edited).unwrap();
+        let o = fivelink(
+            &[
+                "verify",
+                "--out",
+                "r",
+                "--derivations",
+                paper.to_str().unwrap(),
+            ],
+            dir,
+        );
+        assert_input_error(&o, says);
+        assert_input_error(&o, "claims.toml:");
     }
     assert!(!dir.join("r").exists(), "nothing is written on bad input");
 }
