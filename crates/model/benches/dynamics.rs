@@ -102,6 +102,34 @@ fn forward_dynamics(c: &mut Criterion) {
     group.finish();
 }
 
+/// The two-link compass gait (`robots/compass-gait.toml`) on the fixed-size route: the
+/// pieces of one right-hand side of a walking step (forward dynamics, and the swing point the
+/// guard reads), and its two sin/cos pairs by the lock-step kernel and by libm.
+fn compass(c: &mut Criterion) {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../robots/compass-gait.toml");
+    let spec = model::robot_file::load(&path).expect("the shipped compass gait loads");
+    let fixed = FixedModel::<2, 0>::new(&spec).expect("valid");
+    let swing = model::tree::Site::Point(spec.walking.as_ref().expect("walks").swing_point);
+    let q = SVector::<f64, 2>::new(0.2187, -0.3234);
+    let dq = SVector::<f64, 2>::new(-1.0918, -0.3772);
+    let qa: [f64; 2] = q.into();
+    let mut group = c.benchmark_group("compass");
+    group.bench_function("forward_dynamics_fixed", |b| {
+        b.iter(|| fixed.forward_dynamics(black_box(&q), black_box(&dq), &SVector::zeros()))
+    });
+    group.bench_function("swing_point_fixed", |b| {
+        b.iter(|| fixed.position(swing, black_box(&q)))
+    });
+    group.bench_function("fast_sin_cos_x2", |b| {
+        b.iter(|| model::fast::sin_cos(black_box(&qa)))
+    });
+    group.bench_function("std_sin_cos_x2", |b| {
+        b.iter(|| black_box(qa).map(f64::sin_cos))
+    });
+    group.finish();
+}
+
 fn closed_form(c: &mut Criterion) {
     let robot = Robot::new(Params::default(), Convention::Printed).expect("Table 1 is valid");
     let q = Vector5::new(1.4, 1.45, 1.57, 1.7, 1.2);
@@ -136,5 +164,5 @@ fn closed_form(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, forward_dynamics, closed_form);
+criterion_group!(benches, forward_dynamics, compass, closed_form);
 criterion_main!(benches);

@@ -55,6 +55,24 @@ const fn taylor(offset: usize) -> [f64; 9] {
 const SIN: [f64; 9] = taylor(1);
 const COS: [f64; 9] = taylor(0);
 
+/// c₀ + c₁ z + … + c₈ z⁸ by Estrin's scheme: pairs (c_{2j} + c_{2j+1} z), then pairs of pairs
+/// with z², then z⁴. Its longest chain of dependent operations is six multiplications and
+/// additions, against Horner's sixteen: the angles of a small robot (one or two, which fill
+/// no vector unit) are evaluated in a third of Horner's latency. All terms have the sign
+/// pattern of the series and |z| ≤ (π/4)², so the sum stays within 2 ulps as Horner's.
+#[inline(always)]
+fn estrin(c: &[f64; 9], z: f64) -> f64 {
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let a0 = c[0] + c[1] * z;
+    let a1 = c[2] + c[3] * z;
+    let a2 = c[4] + c[5] * z;
+    let a3 = c[6] + c[7] * z;
+    let b0 = a0 + a1 * z2;
+    let b1 = a2 + a3 * z2;
+    b0 + (b1 + c[8] * z4) * z4
+}
+
 /// (sin θ_i, cos θ_i) for the five angles: [`sin_cos`] at N = 5.
 #[inline]
 pub fn sin_cos5(q: &[f64; 5]) -> ([f64; 5], [f64; 5]) {
@@ -63,7 +81,7 @@ pub fn sin_cos5(q: &[f64; 5]) -> ([f64; 5], [f64; 5]) {
 
 /// (sin θ_i, cos θ_i) for N angles in lock-step, within 4e-16 of libm for |θ_i| ≤ 1e5 (libm
 /// beyond that, and for NaN or ∞: then for all N).
-#[inline]
+#[inline(always)]
 pub fn sin_cos<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
     if !q.iter().all(|x| x.abs() <= REDUCTION_LIMIT) {
         let mut s = [0.0; N];
@@ -80,14 +98,8 @@ pub fn sin_cos<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
         ((q[i] - k * P1) - k * P2) - k * P3
     });
     let z: [f64; N] = std::array::from_fn(|i| r[i] * r[i]);
-    let mut ps = [SIN[8]; N];
-    let mut pc = [COS[8]; N];
-    for n in (0..8).rev() {
-        for i in 0..N {
-            ps[i] = ps[i] * z[i] + SIN[n];
-            pc[i] = pc[i] * z[i] + COS[n];
-        }
-    }
+    let ps: [f64; N] = std::array::from_fn(|i| estrin(&SIN, z[i]));
+    let pc: [f64; N] = std::array::from_fn(|i| estrin(&COS, z[i]));
     let mut s = [0.0; N];
     let mut c = [0.0; N];
     for i in 0..N {
