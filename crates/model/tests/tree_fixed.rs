@@ -87,10 +87,16 @@ fn compare<const N: usize, const A: usize>(
     let tau = fixed.inverse_dynamics(q, dq, &ddq);
     let tau_dyn = model.inverse_dynamics(&qd, &dqd, &dv(&ddq)).unwrap();
     prop_assert!(err(tau.as_slice(), tau_dyn.as_slice()) <= TOL * scale);
-    for site in (0..spec.points.len())
+    let sites: Vec<Site> = (0..spec.points.len())
         .map(Site::Point)
         .chain([Site::CentreOfMass])
-    {
+        .collect();
+    // All sites at once from one evaluation of sin/cos: the same arithmetic as one by one,
+    // so the same bits.
+    for (&site, p) in sites.iter().zip(fixed.positions(&sites, q)) {
+        prop_assert_eq!(p.unwrap(), fixed.position(site, q).unwrap());
+    }
+    for &site in &sites {
         let r = 20.0;
         let p = fixed.position(site, q).unwrap() - model.position(site, &qd).unwrap();
         prop_assert!(p.amax() <= TOL * r);

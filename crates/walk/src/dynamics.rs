@@ -11,7 +11,7 @@
 //! not allocate. The integrator works on the model's own [`Dynamics::State`]: `Vec<f64>` for
 //! a robot loaded at run time, a fixed-size array on the fixed-size route
 //! ([`crate::fixed::Phase`]), so that a step there never touches the heap; the hot path
-//! ([`Dynamics::vector_field`], [`Dynamics::swing_point_at`]) takes that state directly.
+//! ([`Dynamics::vector_field`], [`Dynamics::watched_points_at`]) takes that state directly.
 
 use dopri::State;
 use nalgebra::DMatrix;
@@ -53,10 +53,17 @@ pub trait Dynamics {
         self.passive_acceleration(q, dq, ddq)
     }
 
-    /// The swing point at state `x` (from its q part): the guard's input, evaluated at every
-    /// integration step. By default [`Dynamics::swing_point`].
-    fn swing_point_at(&self, x: &Self::State) -> [f64; 2] {
-        self.swing_point(&x.as_slice()[..self.dof()])
+    /// The points the guard watches at state `x` (from its q part), written into `out`, one
+    /// per point: the swing point first, then [`Dynamics::guarded_points`] in order
+    /// (`out.len()` = 1 + their number). Evaluated once per integration step, so a model may
+    /// compute them together from one evaluation of its kinematics; by default point by
+    /// point from [`Dynamics::swing_point`] and [`Dynamics::guarded_point`].
+    fn watched_points_at(&self, x: &Self::State, out: &mut [[f64; 2]]) {
+        let q = &x.as_slice()[..self.dof()];
+        out[0] = self.swing_point(q);
+        for (i, p) in out[1..].iter_mut().enumerate() {
+            *p = self.guarded_point(i, q);
+        }
     }
 
     /// q̈ of the unactuated robot (U = 0): M(q) q̈ = −C(q, q̇) q̇ − G(q), written into `ddq`.
@@ -78,9 +85,9 @@ pub trait Dynamics {
         &[]
     }
 
-    /// Position of [`Dynamics::guarded_points`]`[i]` at state `x` (from its q part).
-    fn guarded_point_at(&self, i: usize, x: &Self::State) -> [f64; 2] {
-        let _ = (i, x);
+    /// Position of [`Dynamics::guarded_points`]`[i]` at configuration q (NaN by default).
+    fn guarded_point(&self, i: usize, q: &[f64]) -> [f64; 2] {
+        let _ = (i, q);
         [f64::NAN; 2]
     }
 

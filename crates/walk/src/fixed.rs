@@ -45,6 +45,8 @@ impl<const N: usize> dopri::State for Phase<N> {
 pub struct FixedRobotDynamics<const N: usize, const A: usize> {
     fixed: FixedModel<N, A>,
     swing: Site,
+    /// The swing point, then the guarded points: what the guard watches.
+    watched: Vec<Site>,
     dynamic: RobotDynamics,
 }
 
@@ -54,10 +56,16 @@ impl<const N: usize, const A: usize> FixedRobotDynamics<N, A> {
     pub fn new(spec: &RobotSpec) -> Result<FixedRobotDynamics<N, A>, Error> {
         let walking = spec.walking.as_ref().ok_or(Error::NoWalking)?;
         let fixed = FixedModel::<N, A>::new(spec).map_err(|e| Error::Model(Box::new(e)))?;
+        let swing = Site::Point(walking.swing_point);
+        let dynamic = RobotDynamics::new(spec)?;
+        let watched = std::iter::once(swing)
+            .chain((0..dynamic.guarded_points().len()).filter_map(|i| dynamic.guarded_site(i)))
+            .collect();
         Ok(FixedRobotDynamics {
             fixed,
-            swing: Site::Point(walking.swing_point),
-            dynamic: RobotDynamics::new(spec)?,
+            swing,
+            watched,
+            dynamic,
         })
     }
 }
@@ -92,11 +100,14 @@ impl<const N: usize, const A: usize> Dynamics for FixedRobotDynamics<N, A> {
         Ok(())
     }
 
+    /// All watched points from one evaluation of the sines and cosines
+    /// ([`FixedModel::positions`]).
     #[inline]
-    fn swing_point_at(&self, x: &Phase<N>) -> [f64; 2] {
-        self.fixed
-            .position(self.swing, &SVector::from(x.0[0]))
-            .map_or([f64::NAN; 2], |p| [p.x, p.y])
+    fn watched_points_at(&self, x: &Phase<N>, out: &mut [[f64; 2]]) {
+        let points = self.fixed.positions(&self.watched, &SVector::from(x.0[0]));
+        for (o, p) in out.iter_mut().zip(points) {
+            *o = p.map_or([f64::NAN; 2], |p| [p.x, p.y]);
+        }
     }
 
     fn passive_acceleration(
@@ -123,10 +134,10 @@ impl<const N: usize, const A: usize> Dynamics for FixedRobotDynamics<N, A> {
         self.dynamic.guarded_points()
     }
 
-    fn guarded_point_at(&self, i: usize, x: &Phase<N>) -> [f64; 2] {
-        self.dynamic
-            .guarded_site(i)
-            .and_then(|site| self.fixed.position(site, &SVector::from(x.0[0])).ok())
+    fn guarded_point(&self, i: usize, q: &[f64]) -> [f64; 2] {
+        self.watched
+            .get(i + 1)
+            .and_then(|&site| self.fixed.position(site, &sv(q)).ok())
             .map_or([f64::NAN; 2], |p| [p.x, p.y])
     }
 

@@ -115,9 +115,9 @@ impl Dynamics for RobotDynamics {
         &self.guarded
     }
 
-    fn guarded_point_at(&self, i: usize, x: &Vec<f64>) -> [f64; 2] {
+    fn guarded_point(&self, i: usize, q: &[f64]) -> [f64; 2] {
         match self.guarded_site(i) {
-            Some(site) => or_nan2(self.fixed().position(site, &dv(&x[..self.dof()]))),
+            Some(site) => or_nan2(self.fixed().position(site, &dv(q))),
             None => [f64::NAN; 2],
         }
     }

@@ -17,7 +17,7 @@ use crate::ground::Ground;
 use crate::impact::{Impact, impact};
 use crate::swap::Swap;
 use dopri::{Direction, Event, Options, Output, State as _};
-use std::cell::RefCell;
+use std::cell::{Ref, RefCell};
 
 /// At most this many phases (passes of the swing point ahead of or behind the stance
 /// contact) per step.
@@ -157,32 +157,40 @@ impl<D: Dynamics> Walker<D> {
             }
         };
         let (mut t, mut y) = (0.0, self.model.to_state(x0));
-        // Both events of a phase ahead of the stance contact read the swing point at the
-        // same state at the end of every integration step: it is computed once per state
-        // (remembered with the state's bits, so a value is reused only for the same input).
-        let memo = RefCell::new((y.clone(), self.model.swing_point_at(&y)));
-        let swing = |x: &D::State| -> [f64; 2] {
-            let mut m = memo.borrow_mut();
-            let same =
-                m.0.as_slice()
-                    .iter()
-                    .map(|v| v.to_bits())
-                    .eq(x.as_slice().iter().map(|v| v.to_bits()));
-            if !same {
-                m.0.clone_from(x);
-                m.1 = self.model.swing_point_at(x);
+        // The events of a phase read the watched points (the swing point, then the guarded
+        // points: a hip, knees) at the same state at the end of every integration step: they
+        // are computed once per state, together (remembered with the state's bits, so a value
+        // is reused only for the same input).
+        let guarded = self.model.guarded_points();
+        let mut points = vec![[0.0; 2]; 1 + guarded.len()];
+        self.model.watched_points_at(&y, &mut points);
+        let memo = RefCell::new((y.clone(), points));
+        let watched = |x: &D::State| -> Ref<'_, [[f64; 2]]> {
+            {
+                let mut m = memo.borrow_mut();
+                let same =
+                    m.0.as_slice()
+                        .iter()
+                        .map(|v| v.to_bits())
+                        .eq(x.as_slice().iter().map(|v| v.to_bits()));
+                if !same {
+                    let (state, points) = &mut *m;
+                    state.clone_from(x);
+                    self.model.watched_points_at(x, points);
+                }
             }
-            m.1
+            Ref::map(memo.borrow(), |m| m.1.as_slice())
         };
         let axes = self.ground.axes();
-        let height = |x: &D::State| axes.height(swing(x));
-        let ahead = |x: &D::State| axes.ahead(swing(x));
-        // The guarded points (a hip, knees): the lowest one's height above the ground, and
-        // which one it is. Passing below the ground ends the step as a fall.
-        let guarded = self.model.guarded_points();
+        let height = |x: &D::State| axes.height(watched(x)[0]);
+        let ahead = |x: &D::State| axes.ahead(watched(x)[0]);
+        // The lowest guarded point's height above the ground, and which one it is. Passing
+        // below the ground ends the step as a fall.
         let lowest = |x: &D::State| -> (f64, usize) {
-            (0..guarded.len())
-                .map(|i| (axes.height(self.model.guarded_point_at(i, x)), i))
+            watched(x)[1..]
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| (axes.height(p), i))
                 .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a })
         };
         let fell = |x: &D::State, t: f64| Error::ThroughGround {

@@ -281,6 +281,23 @@ impl<const N: usize, const A: usize> FixedModel<N, A> {
         Ok(self.site_motion(site, q, &SVector::zeros())?[0])
     }
 
+    /// Positions of several sites at q from one evaluation of the angles' sines and cosines
+    /// (what a simulation's guard reads at every step): the same values as [`Self::position`]
+    /// site by site, in the order of `sites`.
+    pub fn positions<'a>(
+        &'a self,
+        sites: &'a [Site],
+        q: &SVector<f64, N>,
+    ) -> impl Iterator<Item = Result<Vector2<f64>, ModelError>> + 'a {
+        let st = self.state(q, &SVector::zeros());
+        sites.iter().map(move |&site| {
+            let w = self.k.lever(site)?;
+            Ok(Vector2::from(
+                kernel::site_motion(w, &st.s, &st.c, &st.dphi).0,
+            ))
+        })
+    }
+
     /// Velocity of a site, J q̇.
     pub fn velocity(
         &self,
