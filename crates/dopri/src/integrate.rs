@@ -75,6 +75,7 @@ pub fn integrate_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             }
             dopcor::<Fast<false>, S, F>(f, t0, y0, tf, opts, events)
         }
+        Arithmetic::FastPortable => dopcor::<Fast<false>, S, F>(f, t0, y0, tf, opts, events),
     }
 }
 
@@ -330,5 +331,15 @@ mod tests {
             assert_ne!(fused.1.map(f64::to_bits), hairer.1.map(f64::to_bits));
         }
         assert_ne!(plain.1.map(f64::to_bits), hairer.1.map(f64::to_bits));
+        // The public API's portable arithmetic is the build without FMA on every CPU.
+        let portable = run(integrate(
+            f,
+            0.0,
+            &p.y0(),
+            p.tf(),
+            &opts.clone().arithmetic(Arithmetic::FastPortable),
+        ));
+        assert_eq!(portable.0, plain.0);
+        assert_eq!(portable.1.map(f64::to_bits), plain.1.map(f64::to_bits));
     }
 }

@@ -114,6 +114,15 @@ pub enum Arithmetic {
     /// Arenstorf (most with `atol = 1e-3·rtol`), 6 of 820 for Kepler, none for the
     /// oscillator and y' = −50(y − cos t).
     Fast,
+    /// [`Arithmetic::Fast`]'s arrangement without fused multiply-adds, on every CPU: the
+    /// same operations everywhere, so the results are the same bits on every machine with
+    /// IEEE 754 doubles (given the same libm for `ln` and `exp`, as [`Arithmetic::Hairer`]
+    /// needs for `pow`), where [`Arithmetic::Fast`] differs between CPUs with and without
+    /// FMA. For right-hand sides that cost more than the step's own arithmetic it can also be
+    /// the faster of the two: on the compass gait's walking step (`walk`, whose default it
+    /// is) it took 8 % less time than [`Arithmetic::Hairer`], the FMA build 10 % more
+    /// (measured side by side with `cargo bench -p walk --bench walking`).
+    FastPortable,
 }
 
 /// Which points the solution's `times()`/`states()` hold.

@@ -9,31 +9,35 @@
 //! differences between Fortran and Rust arithmetic (a few ulps per step, amplified by the
 //! problem's conditioning — hence the 1e-9 for Arenstorf asked for by the issue).
 //!
-//! Every run is checked under both arithmetics: [`Arithmetic::Hairer`] (the default,
-//! `dopri5.f`'s operations) and [`Arithmetic::Fast`] (the same formulas arranged for speed,
-//! which differ in rounding only), with the same bounds.
+//! Every run is checked under every arithmetic: [`Arithmetic::Hairer`] (the default,
+//! `dopri5.f`'s operations), [`Arithmetic::Fast`] and [`Arithmetic::FastPortable`] (the same
+//! formulas arranged for speed, which differ in rounding only), with the same bounds.
 
 use dopri::problems::{Arenstorf, CosineDecay, VanDerPol, solve};
 use dopri::{Arithmetic, Options, Stats, integrate};
 
-const BOTH: [Arithmetic; 2] = [Arithmetic::Hairer, Arithmetic::Fast];
+const ALL: [Arithmetic; 3] = [
+    Arithmetic::Hairer,
+    Arithmetic::Fast,
+    Arithmetic::FastPortable,
+];
 
 /// `y` agrees with a value `printed` by `dopri5.f` to 16 significant digits. Under
 /// [`Arithmetic::Hairer`] it must agree to every printed digit: the run is the Fortran's bit for
 /// bit, so only the print's rounding (≤ half a unit in the 16th digit, ≤ 1e-15·|printed|)
-/// separates them. Under [`Arithmetic::Fast`] rounding differences accumulate over the run,
+/// separates them. Under the fast arithmetics rounding differences accumulate over the run,
 /// amplified by the problem's conditioning, so `fast_bound` (absolute) is the test's own.
 fn agrees(arith: Arithmetic, y: f64, printed: f64, fast_bound: f64) -> bool {
     let bound = match arith {
         Arithmetic::Hairer => 1e-15 * printed.abs(),
-        Arithmetic::Fast => fast_bound,
+        Arithmetic::Fast | Arithmetic::FastPortable => fast_bound,
     };
     (y - printed).abs() <= bound
 }
 
 #[test]
 fn arenstorf_rtol_1e_7_h0_1e_4_matches_dopri5_f() {
-    for arith in BOTH {
+    for arith in ALL {
         // dr_dopri5: RTOL = ATOL = 1e-7, WORK(7) = H = 1e-4, all other parameters default.
         let p = Arenstorf::default();
         let sol = solve(
@@ -83,7 +87,7 @@ fn arenstorf_rtol_1e_7_h0_1e_4_matches_dopri5_f() {
 
 #[test]
 fn hairer_wanner_eq1_rtol_1e_4_h0_1e_4_matches_dopri5_f() {
-    for arith in BOTH {
+    for arith in ALL {
         // Driver: F(1) = -50 (Y(1) - COS(X)), X = 0..1.5, RTOL = ATOL = 1e-4, H = 1e-4.
         let sol = solve(
             &CosineDecay::default(),
@@ -111,7 +115,7 @@ fn hairer_wanner_eq1_rtol_1e_4_h0_1e_4_matches_dopri5_f() {
 
 #[test]
 fn van_der_pol_eps_0_003_matches_dopri5_f_and_detects_stiffness() {
-    for arith in BOTH {
+    for arith in ALL {
         // Driver: EPS = 0.003, y0 = (2, 0), X = 0..2, RTOL = ATOL = 1e-3, H = 1e-4, NSTIFF = 1.
         let p = VanDerPol::default();
         let sol = solve(
@@ -163,7 +167,7 @@ fn van_der_pol_eps_0_003_matches_dopri5_f_and_detects_stiffness() {
 
 #[test]
 fn robertson_rtol_1e_2_atol_1e_8_matches_dopri5_f() {
-    for arith in BOTH {
+    for arith in ALL {
         // Driver: Robertson's reaction, X = 0..0.3, RTOL = 1e-2, ATOL = 1e-6·RTOL, H = 1e-6.
         let rober = |_t: f64, y: &[f64; 3], dy: &mut [f64; 3]| {
             dy[0] = -0.04 * y[0] + 1.0e4 * y[1] * y[2];

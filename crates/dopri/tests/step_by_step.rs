@@ -5,8 +5,9 @@
 //! With the default [`Arithmetic::Hairer`] each printed number must agree to its 16 printed
 //! digits (|ours − printed| ≤ 1e-15·|printed|: the print's own rounding is at most half a
 //! unit in the 16th digit), i.e. the run is the Fortran's bit for bit at every step, not only
-//! in its final counts. [`Arithmetic::Fast`] must take the same decisions at every step, with
-//! numbers that differ by rounding only (bounds at each test).
+//! in its final counts. [`Arithmetic::Fast`] and [`Arithmetic::FastPortable`] must take the
+//! same decisions at every step, with numbers that differ by rounding only (bounds at each
+//! test).
 
 use dopri::problems::{Arenstorf, CosineDecay, Problem, VanDerPol};
 use dopri::{Arithmetic, Options, StepRecord, integrate};
@@ -82,7 +83,7 @@ fn compare(steps: &[StepRecord], log: &[Logged], arith: Arithmetic, rel: f64) {
     let mut last_hlamb = 0.0;
     let close = |ours: f64, theirs: f64| match arith {
         Arithmetic::Hairer => printed(ours, theirs),
-        Arithmetic::Fast => (ours - theirs).abs() <= rel * theirs.abs(),
+        Arithmetic::Fast | Arithmetic::FastPortable => (ours - theirs).abs() <= rel * theirs.abs(),
     };
     for (k, (s, l)) in steps.iter().zip(log).enumerate() {
         let step = k + 1;
@@ -114,7 +115,11 @@ fn arenstorf_every_step_as_printed() {
     let log = logged_steps(&data("arenstorf_debug.txt"));
     assert_eq!(log.len(), 238);
     let p = Arenstorf::default();
-    for arith in [Arithmetic::Hairer, Arithmetic::Fast] {
+    for arith in [
+        Arithmetic::Hairer,
+        Arithmetic::Fast,
+        Arithmetic::FastPortable,
+    ] {
         let opts = Options::default()
             .rtol(1e-7)
             .atol(1e-7)
@@ -144,7 +149,11 @@ fn van_der_pol_every_step_and_stiffness_estimate_as_printed() {
     let log = logged_steps(&text);
     assert_eq!(log.len(), 426);
     let p = VanDerPol::default();
-    for arith in [Arithmetic::Hairer, Arithmetic::Fast] {
+    for arith in [
+        Arithmetic::Hairer,
+        Arithmetic::Fast,
+        Arithmetic::FastPortable,
+    ] {
         let opts = Options::default()
             .rtol(1e-3)
             .atol(1e-3)

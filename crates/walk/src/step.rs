@@ -1,11 +1,13 @@
 //! One passive step: single support until heel strike, the impact, the swap of roles.
 //!
 //! The single-support phase is the unactuated flow M q̈ + C q̇ + G = 0 in the state
-//! x = (q, q̇), integrated by Hairer's DOPRI5 (`dopri`). Heel strike ([`crate::ground`]) is
-//! located on the integrator's dense output by its event functions, in phases: while the
-//! swing point is behind the stance contact, the only event is "the swing point passes ahead"
-//! (so scuffing is ignored); once it is ahead, the events are "height crosses zero downwards"
-//! (heel strike, the end of the phase) and "the swing point falls back behind" (then the first
+//! x = (q, q̇), integrated by Hairer's DOPRI5 (`dopri`) in its portable fast arithmetic
+//! (`dopri::Arithmetic::FastPortable`: the same bits on every machine, and on this small system
+//! faster than `dopri5.f`'s own order of operations, which a walk has no need to reproduce).
+//! Heel strike ([`crate::ground`]) is located on the integrator's dense output by its event
+//! functions, in phases: while the swing point is behind the stance contact, the only event is
+//! "the swing point passes ahead" (so scuffing is ignored); once it is ahead, the events are
+//! "height crosses zero downwards" (heel strike, the end of the phase) and "the swing point falls back behind" (then the first
 //! phase resumes). Each phase starts with the step size the previous one predicted. In every
 //! phase a further event watches the robot's other named points ([`Dynamics::guarded_points`],
 //! e.g. the hip): the lowest one crossing the ground downwards ends the step as a fall
@@ -16,7 +18,7 @@ use crate::error::Error;
 use crate::ground::Ground;
 use crate::impact::{Impact, impact};
 use crate::swap::Swap;
-use dopri::{Direction, Event, Options, Output, State as _};
+use dopri::{Arithmetic, Direction, Event, Options, Output, State as _};
 use std::cell::{Ref, RefCell};
 
 /// At most this many phases (passes of the swing point ahead of or behind the stance
@@ -228,6 +230,7 @@ impl<D: Dynamics> Walker<D> {
                 .rtol(self.options.rtol)
                 .atol(self.options.atol)
                 .dense(false)
+                .arithmetic(Arithmetic::FastPortable)
                 .output(output);
             if let Some(h) = h0 {
                 opts = opts.h0(h);

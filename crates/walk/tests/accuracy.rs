@@ -69,7 +69,7 @@ fn the_fixed_point_at_the_default_tolerance_is_the_reference_fixed_point() {
     let c = find_cycle(&walker(DEFAULT_TOLERANCE), &guess(), &opts).unwrap();
     let r = find_cycle(&walker(1e-13), &guess(), &opts).unwrap();
     // Newton converges quadratically on the computed map: the residual ends far below the
-    // 1e-10 asked (measured 1.6e-15), the computed map being smooth at that scale.
+    // 1e-10 asked (measured 3.6e-15), the computed map being smooth at that scale.
     assert!(c.residual <= 1e-10, "{:e}", c.residual);
     // x* moves by (I − DP)⁻¹ times the map's error: measured 2.5e-11.
     let d = max_diff(&c.fixed_point, &r.fixed_point);

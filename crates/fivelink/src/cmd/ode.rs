@@ -67,6 +67,8 @@ pub enum ArithmeticArg {
     Hairer,
     /// Arranged for speed ([`dopri::Arithmetic::Fast`]).
     Fast,
+    /// Arranged for speed, the same bits on every CPU ([`dopri::Arithmetic::FastPortable`]).
+    FastPortable,
 }
 
 impl From<ArithmeticArg> for dopri::Arithmetic {
@@ -74,6 +76,7 @@ impl From<ArithmeticArg> for dopri::Arithmetic {
         match a {
             ArithmeticArg::Hairer => dopri::Arithmetic::Hairer,
             ArithmeticArg::Fast => dopri::Arithmetic::Fast,
+            ArithmeticArg::FastPortable => dopri::Arithmetic::FastPortable,
         }
     }
 }
