@@ -4,11 +4,12 @@ use crate::State;
 use crate::tol::Tol;
 
 /// Hairer's `HINIT`: a first step from `‖y0‖`, `‖f0‖` and a difference estimate of `‖y''‖`
-/// (one extra evaluation of `f`). `f1`, `y1` are scratch.
+/// (one extra evaluation of `f`) for a method of order `iord` (5 for DOPRI5, 8 for DOP853).
+/// `f1`, `y1` are scratch.
 #[inline(never)]
 #[allow(
     clippy::too_many_arguments,
-    reason = "HINIT's own argument list (F, N, X, Y, POSNEG, F0, F1, Y1, HMAX, tolerances)"
+    reason = "HINIT's own argument list (F, N, X, Y, POSNEG, F0, F1, Y1, HMAX, tolerances, IORD)"
 )]
 pub(crate) fn hinit<S: State, F: FnMut(f64, &S, &mut S)>(
     f: &mut F,
@@ -20,8 +21,8 @@ pub(crate) fn hinit<S: State, F: FnMut(f64, &S, &mut S)>(
     y1: &mut S,
     hmax: f64,
     tol: &Tol,
+    iord: f64,
 ) -> f64 {
-    const IORD: f64 = 5.0;
     let (ys, f0s) = (y.as_slice(), f0.as_slice());
     let n = ys.len();
     let (mut dnf, mut dny) = (0.0, 0.0);
@@ -55,7 +56,7 @@ pub(crate) fn hinit<S: State, F: FnMut(f64, &S, &mut S)>(
     let h1 = if der12 <= 1e-15 {
         (1.0e-6f64).max(h.abs() * 1.0e-3)
     } else {
-        (0.01 / der12).powf(1.0 / IORD)
+        (0.01 / der12).powf(1.0 / iord)
     };
     let h = (100.0 * h.abs()).min(h1).min(hmax);
     if h.is_nan() {

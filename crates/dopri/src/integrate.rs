@@ -145,7 +145,7 @@ fn dopcor<C: StepControl, S: State, F: FnMut(f64, &S, &mut S)>(
         (None, None) => {
             f_calls += 1;
             hinit(
-                &mut f, x, &y, posneg, &st.k1, &mut st.k2, &mut st.y1, hmax, &tol,
+                &mut f, x, &y, posneg, &st.k1, &mut st.k2, &mut st.y1, hmax, &tol, 5.0,
             )
         }
     };

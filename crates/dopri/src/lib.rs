@@ -3,7 +3,8 @@
 //! # Where to start
 //!
 //! [`integrate`] and [`integrate_with_events`] with [`Options`] (Hairer's parameters and
-//! [`Arithmetic`]); [`ode45`] with [`Ode45Options`] (MATLAB's names); the result is a
+//! [`Arithmetic`]); [`dop853_with_events`] with [`Options::dop853`] (Hairer's DOP853, order 8,
+//! for tight tolerances); [`ode45`] with [`Ode45Options`] (MATLAB's names); the result is a
 //! [`Solution`] ([`Stats`], dense output [`Solution::eval`], [`StepRecord`]s, events as
 //! [`EventHit`]); [`Error`] says why a run stopped; [`problems`] holds reference problems
 //! with known solutions.
@@ -11,6 +12,7 @@
 
 mod control;
 mod dense;
+mod dop853;
 mod error;
 mod events;
 mod hinit;
@@ -27,8 +29,10 @@ mod state;
 mod step_log;
 mod stiffness;
 mod tableau;
+mod tableau853;
 mod tol;
 
+pub use dop853::dop853_with_events;
 pub use error::Error;
 pub use events::{Direction, Event, EventHit};
 pub use integrate::{integrate, integrate_with_events};

@@ -195,6 +195,12 @@ impl Default for Options {
 }
 
 impl Options {
+    /// `dop853.f`'s defaults for [`dop853_with_events`](crate::dop853_with_events): safety
+    /// 0.9, β = 0, step ratio in [0.333, 6], no dense store, no stiffness test; tolerances
+    /// and the rest as [`Options::default`].
+    pub fn dop853() -> Options {
+        crate::dop853::defaults()
+    }
     /// Relative tolerance, scalar or per component (`RTOL`).
     pub fn rtol(mut self, rtol: impl Into<Tolerance>) -> Self {
         self.rtol = rtol.into();
