@@ -1,8 +1,8 @@
 //! One compass-gait step (integration to heel strike + impact + swap) and the periodic gait
 //! from a guess 10 % away, on `robots/compass-gait.toml` through the general model, the
 //! dynamic route (`walk::walker`) and the fixed-size route (`walk::fixed_walker`) side by side,
-//! at the default tolerance and at the previous default rtol = atol = 1e-12 (the ratio of the
-//! two is what the tolerance buys).
+//! with the default integrator (DOP853) and with DOPRI5 at the same tolerance (the ratio of the
+//! two is what the integrator buys).
 //! `cargo bench -p walk --bench walking -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -17,9 +17,8 @@ fn bench(c: &mut Criterion) {
     let spec = model::robot_file::load(&path).expect("the shipped compass gait loads");
     let dynamic = walk::walker(&spec, None).expect("it walks");
     let fixed = walk::fixed_walker::<2, 0>(&spec, None).expect("it walks");
-    let mut fixed_tight = fixed.clone();
-    fixed_tight.options.rtol = 1e-12;
-    fixed_tight.options.atol = 1e-12;
+    let mut fixed_dopri5 = fixed.clone();
+    fixed_dopri5.options.integrator = walk::Integrator::Dopri5;
     let guess: Vec<f64> = FIXED_POINT.iter().map(|v| 1.1 * v).collect();
     let opts = walk::CycleOptions::default();
     let mut g = c.benchmark_group("compass gait");
@@ -29,8 +28,8 @@ fn bench(c: &mut Criterion) {
     g.bench_function("one step, fixed-size route", |b| {
         b.iter(|| fixed.step(black_box(&FIXED_POINT)).expect("a step"))
     });
-    g.bench_function("one step, fixed-size route, rtol = atol = 1e-12", |b| {
-        b.iter(|| fixed_tight.step(black_box(&FIXED_POINT)).expect("a step"))
+    g.bench_function("one step, fixed-size route, DOPRI5", |b| {
+        b.iter(|| fixed_dopri5.step(black_box(&FIXED_POINT)).expect("a step"))
     });
     g.bench_function("fixed point from a 10 % guess, dynamic route", |b| {
         b.iter(|| walk::find_cycle(&dynamic, black_box(&guess), &opts).expect("a cycle"))
@@ -39,8 +38,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| walk::find_cycle(&fixed, black_box(&guess), &opts).expect("a cycle"))
     });
     g.bench_function(
-        "fixed point from a 10 % guess, fixed-size route, rtol = atol = 1e-12",
-        |b| b.iter(|| walk::find_cycle(&fixed_tight, black_box(&guess), &opts).expect("a cycle")),
+        "fixed point from a 10 % guess, fixed-size route, DOPRI5",
+        |b| b.iter(|| walk::find_cycle(&fixed_dopri5, black_box(&guess), &opts).expect("a cycle")),
     );
     g.finish();
 }

@@ -17,5 +17,5 @@ pub use fixed::{FixedRobotDynamics, Phase, fixed_walker};
 pub use ground::Ground;
 pub use impact::{Impact, impact};
 pub use robot::{RobotDynamics, walker};
-pub use step::{DEFAULT_TOLERANCE, Step, StepChecks, StepOptions, Walk, Walker};
+pub use step::{DEFAULT_TOLERANCE, Integrator, Step, StepChecks, StepOptions, Walk, Walker};
 pub use swap::Swap;

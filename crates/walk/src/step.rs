@@ -1,9 +1,10 @@
 //! One passive step: single support until heel strike, the impact, the swap of roles.
 //!
 //! The single-support phase is the unactuated flow M q̈ + C q̇ + G = 0 in the state
-//! x = (q, q̇), integrated by Hairer's DOPRI5 (`dopri`) in its portable fast arithmetic
-//! (`dopri::Arithmetic::FastPortable`: the same bits on every machine, and on this small system
-//! faster than `dopri5.f`'s own order of operations, which a walk has no need to reproduce).
+//! x = (q, q̇), integrated by Hairer's DOP853 (`dopri::dop853_with_events`, order 8: at the
+//! tight tolerance a periodic-gait search needs, fewer than half of DOPRI5's evaluations), or
+//! by DOPRI5 in its portable fast arithmetic (`dopri::Arithmetic::FastPortable`: the same bits
+//! on every machine; [`Integrator`]).
 //! Heel strike ([`crate::ground`]) is located on the integrator's dense output by its event
 //! functions, in phases: while the swing point is behind the stance contact, the only event is
 //! "the swing point passes ahead" (so scuffing is ignored); once it is ahead, the events are
@@ -29,16 +30,33 @@ const MAX_PHASES: usize = 64;
 ///
 /// Chosen so that the step-to-step map is accurate to well inside the fixed-point search's
 /// 1e-10 ([`crate::CycleOptions`]). Measured on the compass gait against a run at 1e-13
-/// (itself within 2e-13 of one at 1e-14): the map P(x) is off by 3.8e-11 at the published
-/// fixed point and 4.9e-11 at a guess 10 % away (DOPRI5's error is ~2× its tolerance here),
-/// the fixed point by 2.5e-11, the Floquet multipliers by 3e-10; `tests/accuracy.rs` holds
-/// these to 1e-10 (1e-8 for the multipliers). A step takes 687 right-hand sides, 1239 at
-/// the previous default 1e-12 (DOPRI5's step grows as tol^{-1/5}).
+/// (itself within 4e-13 of one at 1e-14, and within 2.4e-13 of DOPRI5's at 1e-13): with the
+/// default [`Integrator::Dop853`] the map P(x) is off by 3.0e-11 at the published fixed
+/// point and 3.2e-12 at a guess 10 % away, the fixed point by ~3e-11; `tests/accuracy.rs`
+/// holds these to 1e-10 (1e-8 for the multipliers). A step takes 314 right-hand sides there,
+/// against 687 with [`Integrator::Dopri5`] at the same tolerance (whose map error is
+/// 3.8e-11 and 4.9e-11). DOP853's error is not monotone in its tolerance here: at 1e-10 it
+/// was 1.5e-10 at the guess, so the tolerance was not loosened to 1e-10.
 pub const DEFAULT_TOLERANCE: f64 = 2e-11;
+
+/// The integrator of a step's single-support phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// Hairer's DOP853 (`dopri::dop853_with_events`, order 8), the default: at the default
+    /// tolerance a step takes fewer than half of DOPRI5's evaluations for the same accuracy
+    /// (see [`DEFAULT_TOLERANCE`]).
+    #[default]
+    Dop853,
+    /// Hairer's DOPRI5 (`dopri::integrate_with_events`, order 5) in its portable fast
+    /// arithmetic (`dopri::Arithmetic::FastPortable`).
+    Dopri5,
+}
 
 /// Integration settings of a step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepOptions {
+    /// The integrator (default [`Integrator::Dop853`]).
+    pub integrator: Integrator,
     /// Relative tolerance of the integration (default [`DEFAULT_TOLERANCE`]).
     pub rtol: f64,
     /// Absolute tolerance of the integration (default [`DEFAULT_TOLERANCE`]).
@@ -49,15 +67,23 @@ pub struct StepOptions {
     /// Keep the trajectory (the state at every accepted integration step) in
     /// [`Step::trajectory`] (default false).
     pub record: bool,
+    /// With [`StepOptions::record`], the trajectory also holds the states at
+    /// `samples_per_step − 1` equally spaced times inside each integration step, from the
+    /// integrator's continuous extension (default 1: the step ends only). DOP853's steps are
+    /// long (~26 per walking step of the compass gait), so a figure drawn through them alone
+    /// is visibly polygonal.
+    pub samples_per_step: usize,
 }
 
 impl Default for StepOptions {
     fn default() -> Self {
         StepOptions {
+            integrator: Integrator::Dop853,
             rtol: DEFAULT_TOLERANCE,
             atol: DEFAULT_TOLERANCE,
             max_time: 10.0,
             record: false,
+            samples_per_step: 1,
         }
     }
 }
@@ -94,8 +120,8 @@ pub struct Step {
     pub impact: Impact,
     /// Own checks of the impact and the swap.
     pub checks: StepChecks,
-    /// (t, x) at every accepted integration step from 0 to `duration`, when
-    /// [`StepOptions::record`] was set.
+    /// (t, x) at every accepted integration step from 0 to `duration` (and between them, see
+    /// [`StepOptions::samples_per_step`]), when [`StepOptions::record`] was set.
     pub trajectory: Vec<(f64, Vec<f64>)>,
     /// Right-hand-side evaluations spent.
     pub evaluations: usize,
@@ -222,15 +248,19 @@ impl<D: Dynamics> Walker<D> {
             // Without a trajectory to keep, no output point at all (only the end and the
             // events): nothing is stored per step.
             let output = if record {
-                Output::Steps
+                Output::Refine(self.options.samples_per_step.max(1))
             } else {
                 Output::Times(Vec::new())
             };
-            let mut opts = Options::default()
+            let base = match self.options.integrator {
+                Integrator::Dop853 => Options::dop853(),
+                Integrator::Dopri5 => Options::default()
+                    .dense(false)
+                    .arithmetic(Arithmetic::FastPortable),
+            };
+            let mut opts = base
                 .rtol(self.options.rtol)
                 .atol(self.options.atol)
-                .dense(false)
-                .arithmetic(Arithmetic::FastPortable)
                 .output(output);
             if let Some(h) = h0 {
                 opts = opts.h0(h);
@@ -259,7 +289,12 @@ impl<D: Dynamics> Walker<D> {
                         .terminal(true),
                 );
             }
-            let sol = dopri::integrate_with_events(rhs, t, &y, tf, &opts, &mut events);
+            let sol = match self.options.integrator {
+                Integrator::Dop853 => dopri::dop853_with_events(rhs, t, &y, tf, &opts, &mut events),
+                Integrator::Dopri5 => {
+                    dopri::integrate_with_events(rhs, t, &y, tf, &opts, &mut events)
+                }
+            };
             if let Some(e) = failure.borrow_mut().take() {
                 return Err(Error::Model(Box::new(e)));
             }

@@ -9,8 +9,8 @@ use serde::Serialize;
 
 use super::print_json;
 use super::walking::{
-    RobotHeader, StepOutput, WalkingRobotArgs, load_robot, parse_state, show, step_error,
-    trajectory_csv, write_csv,
+    CSV_SAMPLES_PER_STEP, RobotHeader, StepOutput, WalkingRobotArgs, load_robot, parse_state, show,
+    step_error, trajectory_csv, write_csv,
 };
 use crate::error::CliError;
 
@@ -86,6 +86,7 @@ pub fn run(args: &CycleArgs) -> Result<u8, CliError> {
     let cycle =
         walk::find_cycle(&robot.walker, &guess, &opts).map_err(|e| step_error("--guess", &e))?;
     robot.walker.options.record = args.csv.is_some();
+    robot.walker.options.samples_per_step = CSV_SAMPLES_PER_STEP;
     let step = robot
         .walker
         .step(&cycle.fixed_point)

@@ -9,8 +9,8 @@ use serde::Serialize;
 
 use super::print_json;
 use super::walking::{
-    RobotHeader, StepOutput, WalkingRobotArgs, load_robot, parse_state, show, step_error,
-    trajectory_csv, write_csv,
+    CSV_SAMPLES_PER_STEP, RobotHeader, StepOutput, WalkingRobotArgs, load_robot, parse_state, show,
+    step_error, trajectory_csv, write_csv,
 };
 use crate::error::{CliError, one_line};
 
@@ -64,6 +64,7 @@ pub fn run(args: &WalkArgs) -> Result<u8, CliError> {
         return Err(CliError::Input("--steps 0: expected at least 1".into()));
     }
     robot.walker.options.record = args.csv.is_some();
+    robot.walker.options.samples_per_step = CSV_SAMPLES_PER_STEP;
     let walked = robot.walker.walk(&x0, args.steps);
     if walked.steps.is_empty() {
         if let Some(e) = &walked.stopped {

@@ -236,6 +236,11 @@ impl Robot {
     }
 }
 
+/// States per integration step in a `--csv` trajectory: the step's end and three points
+/// inside it from the continuous extension (DOP853's steps are long: ~26 per compass-gait
+/// step), so that the rows trace the motion smoothly.
+pub const CSV_SAMPLES_PER_STEP: usize = 4;
+
 /// The trajectory of `steps` as CSV: `step,t,t_step,<q names>,<dq names>`; each step's
 /// heel strike appears twice, before (`pre`) and after the impact and swap (`post`).
 pub fn trajectory_csv(steps: &[walk::Step], robot: &Robot) -> String {

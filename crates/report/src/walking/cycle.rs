@@ -109,6 +109,9 @@ pub fn robot_cycle(spec: &RobotSpec, reference: &CycleReference) -> Result<Robot
         .collect();
     let cycle = walk::find_cycle(&walker, &guess, &walk::CycleOptions::default())?;
     walker.options.record = true;
+    // Five samples per integration step: DOP853 takes ~26 steps per walking step, too few
+    // for a smooth limit cycle on their own (~130 points per step this way).
+    walker.options.samples_per_step = 5;
     let walked = walker.walk(&cycle.fixed_point, STEPS);
     if let Some(e) = walked.stopped {
         return Err(e.into());
