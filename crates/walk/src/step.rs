@@ -7,7 +7,8 @@
 //! on every machine; [`Integrator`]).
 //! Heel strike ([`crate::ground`]) is located on the integrator's dense output by its event
 //! functions, in phases: while the swing point is behind the stance contact, the only event is
-//! "the swing point passes ahead" (so scuffing is ignored); once it is ahead, the events are
+//! "the swing point passes ahead" (so scuffing is ignored; a swing point within 1 nm of the
+//! stance contact, both legs together, is not ahead either); once it is ahead, the events are
 //! "height crosses zero downwards" (heel strike, the end of the phase) and "the swing point falls back behind" (then the first
 //! phase resumes). Each phase starts with the step size the previous one predicted. In every
 //! phase a further event watches the robot's other named points ([`Dynamics::guarded_points`],
@@ -21,6 +22,12 @@ use crate::impact::{Impact, impact};
 use crate::swap::Swap;
 use dopri::{Arithmetic, Direction, Event, Options, Output, State as _};
 use std::cell::{Ref, RefCell};
+
+/// A swing point less than this far ahead of the stance contact (along the ground), m, is not
+/// ahead of it: with both legs together the feet are on the same spot, and a heel strike
+/// there would be a step of length zero (rounding puts such a foot 1e-16 m to either side).
+/// It is treated as scuffing, like a swing point behind the stance contact.
+const TOUCHING: f64 = 1e-9;
 
 /// At most this many phases (passes of the swing point ahead of or behind the stance
 /// contact) per step.
@@ -211,7 +218,9 @@ impl<D: Dynamics> Walker<D> {
         };
         let axes = self.ground.axes();
         let height = |x: &D::State| axes.height(watched(x)[0]);
-        let ahead = |x: &D::State| axes.ahead(watched(x)[0]);
+        // How far the swing point is ahead of the stance contact beyond TOUCHING: within it
+        // the feet are on the same spot (legs together), which counts as not ahead.
+        let ahead = |x: &D::State| axes.ahead(watched(x)[0]) - TOUCHING;
         // The lowest guarded point's height above the ground, and which one it is. Passing
         // below the ground ends the step as a fall.
         let lowest = |x: &D::State| -> (f64, usize) {
@@ -319,7 +328,11 @@ impl<D: Dynamics> Walker<D> {
             h0 = Some(sol.next_step().abs()).filter(|h| *h > 0.0 && h.is_finite());
             match hit {
                 Some(i) if i == through => return Err(fell(&y, t)),
-                Some(0) if ahead_now => {
+                // A heel strike is the swing point reaching the ground ahead of the stance
+                // contact. A crossing located where it is not ahead (the fall back behind
+                // was missed because the phase began on its zero, and the legs came together
+                // within one integration step) is scuffing: the phase turns to "behind".
+                Some(0) if ahead_now && ahead(&y) > 0.0 => {
                     return Ok((t, y.as_slice().to_vec(), trajectory, evaluations));
                 }
                 Some(_) => ahead_now = !ahead_now,

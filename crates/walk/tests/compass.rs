@@ -185,17 +185,15 @@ fn bad_states_are_errors_not_panics() {
         Err(Error::NonFinite { index: 1 })
     ));
     // Thrown backwards: the stance leg falls back and the swing foot never strikes ahead
-    // within 2.5 s, by either integrator. (Spinning on, near t = 2.95 s the legs line up
-    // and the swing foot meets the stance foot, the degenerate zero-length "strike" the
-    // guard does not exclude; DOP853 locates it, DOPRI5's slightly different trajectory
-    // misses it before 3 s. The time limit stays clear of it.)
+    // within 3 s, by either integrator. (Spinning on, near t = 2.95 s the legs line up and
+    // the swing foot passes through the stance foot: not a heel strike, a step of length 0.)
     let mut w = GOSWAMI.walker();
-    w.options.max_time = 2.5;
+    w.options.max_time = 3.0;
     for integrator in [walk::Integrator::Dop853, walk::Integrator::Dopri5] {
         w.options.integrator = integrator;
         assert!(matches!(
             w.step(&[0.2, -0.3, 3.0, 0.0]),
-            Err(Error::NoHeelStrike { within: 2.5 })
+            Err(Error::NoHeelStrike { within: 3.0 })
         ));
     }
     assert!(find_cycle(&w, &[0.2, -0.3, 3.0, 0.0], &CycleOptions::default()).is_err());

@@ -213,3 +213,31 @@ fn every_named_point_but_the_swing_point_is_guarded() {
     );
     assert_eq!(names("rabbit.toml"), ["hip", "torso tip", "swing knee"]);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 256,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(3),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    /// Both legs together (ths = thns puts the swing foot on the stance foot, 1e-16 m to
+    /// either side by rounding) is not a heel strike: a step from there ends in a real strike
+    /// ahead of the stance foot, a fall or no strike, never in a step of length zero (which it
+    /// was before the guard treated a foot within 1 nm as not ahead).
+    #[test]
+    fn legs_together_is_not_a_zero_length_step(
+        th in -0.4f64..0.4, dths in -2.0f64..2.0, dthns in -3.0f64..3.0
+    ) {
+        let w = walk::fixed_walker::<2, 0>(&robot("compass-gait.toml"), None).unwrap();
+        if let Ok(s) = w.step(&[th, th, dths, dthns]) {
+            let strike = w.model.swing_point(&s.pre[..2]);
+            // Ahead beyond the 1 nm within which the feet count as together (a strike a
+            // fraction of a millimetre ahead is a real, if short, step: legs that part
+            // slowly from the vertical).
+            prop_assert!(w.ground.ahead(strike) > 1e-9, "{:?} after {} s", strike, s.duration);
+            prop_assert!(s.duration > 0.0);
+        }
+    }
+}
