@@ -332,8 +332,8 @@ fn unsupported(opts: &Options) -> Result<(), Error> {
 }
 
 /// Integrates `y' = f(t, y)`, `y(t0) = y0`, from `t0` to `tf` (either direction) with
-/// Hairer's DOP853 ([module notes](self)), locating the zeros of `events` on the steps'
-/// continuous extensions; a terminal event ends the solution exactly at its zero.
+/// Hairer's DOP853 (the crate README's "DOP853" section), locating the zeros of `events` on
+/// the steps' continuous extensions; a terminal event ends the solution exactly at its zero.
 ///
 /// Start the options from [`Options::dop853`] for `dop853.f`'s defaults. Counts: [`Stats`]
 /// as `dop853.f` counts them (`nfev = 11·nstep + naccept + 2`), [`Solution::f_calls`] the
