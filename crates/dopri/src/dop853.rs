@@ -26,6 +26,7 @@
     reason = "exact comparisons are intended: they mirror Hairer's code (h == 0, te == x)"
 )]
 
+use crate::attempt::check_attempt;
 use crate::events::{brent, crossing};
 use crate::hinit::hinit;
 use crate::tableau853::*;
@@ -423,21 +424,8 @@ pub fn dop853_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
     let t_end;
 
     loop {
-        if stats.nstep > opts.max_steps {
-            return Err(Error::TooManySteps {
-                t: x,
-                max: opts.max_steps,
-            });
-        }
-        if 0.1 * h.abs() <= x.abs() * opts.uround || h == 0.0 {
-            return Err(if nonfinite {
-                Error::NonFinite { t: x }
-            } else {
-                Error::StepTooSmall { t: x, h }
-            });
-        }
-        if (x + 1.01 * h - tf) * posneg > 0.0 {
-            h = tf - x;
+        if let Some(to_end) = check_attempt(&stats, opts, x, h, tf, posneg, nonfinite)? {
+            h = to_end;
             last = true;
         }
         stats.nstep += 1;

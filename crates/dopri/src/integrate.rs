@@ -8,6 +8,7 @@
     reason = "exact comparisons are intended: they mirror Hairer's code (h == 0)"
 )]
 
+use crate::attempt::check_attempt;
 use crate::control::{Fast, Hairer, StepControl};
 use crate::dense::continuous_extension;
 use crate::hinit::hinit;
@@ -162,21 +163,8 @@ fn dopcor<C: StepControl, S: State, F: FnMut(f64, &S, &mut S)>(
     let t_end;
 
     loop {
-        if stats.nstep > opts.max_steps {
-            return Err(Error::TooManySteps {
-                t: x,
-                max: opts.max_steps,
-            });
-        }
-        if 0.1 * h.abs() <= x.abs() * opts.uround || h == 0.0 {
-            return Err(if nonfinite {
-                Error::NonFinite { t: x }
-            } else {
-                Error::StepTooSmall { t: x, h }
-            });
-        }
-        if (x + 1.01 * h - tf) * posneg > 0.0 {
-            h = tf - x;
+        if let Some(to_end) = check_attempt(&stats, opts, x, h, tf, posneg, nonfinite)? {
+            h = to_end;
             last = true;
         }
         stats.nstep += 1;

@@ -10,6 +10,7 @@
 //! with known solutions.
 #![deny(missing_docs)]
 
+mod attempt;
 mod control;
 mod dense;
 mod dop853;

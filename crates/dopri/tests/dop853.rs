@@ -25,6 +25,12 @@ fn van_der_pol(eps: f64) -> impl Fn(f64, &[f64; 2], &mut [f64; 2]) + Copy {
     }
 }
 
+/// y'' = −y as a first-order system: from (1, 0), y = cos t, y' = −sin t.
+fn oscillator(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+    dy[0] = y[1];
+    dy[1] = -y[0];
+}
+
 #[test]
 fn van_der_pol_matches_dop853_f() {
     let opts = Options::dop853().rtol(1e-9).atol(1e-9).h0(1e-6);
@@ -94,10 +100,7 @@ fn arenstorf_orbit_agrees_with_dopri5_and_needs_fewer_evaluations() {
 fn events_are_located_on_the_extension() {
     // y'' = −y from (1, 0): y = cos t, y' = −sin t. Zeros of y at π/2 (falling) and 3π/2
     // (rising); the terminal one at 3π/2 ends the run.
-    let f = |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| {
-        dy[0] = y[1];
-        dy[1] = -y[0];
-    };
+    let f = oscillator;
     let opts = Options::dop853().rtol(1e-12).atol(1e-12);
     let mut events = [
         Event::new(|_t, y: &[f64; 2]| y[0]).direction(Direction::Falling),
@@ -136,10 +139,7 @@ fn refined_output_lies_on_the_solution() {
     // y'' = −y: Refine(5) puts four points inside every step, from the extension (three more
     // evaluations per step), each within the run's accuracy (~1e-12 at this tolerance) of
     // cos t; the step ends are the same as without refinement.
-    let f = |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| {
-        dy[0] = y[1];
-        dy[1] = -y[0];
-    };
+    let f = oscillator;
     let opts = Options::dop853().rtol(1e-12).atol(1e-12);
     let plain = dop853_with_events(f, 0.0, &[1.0, 0.0], 10.0, &opts, &mut []).unwrap();
     let fine = dop853_with_events(
