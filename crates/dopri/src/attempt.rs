@@ -1,6 +1,7 @@
 //! The checks at the head of Hairer's step loop, the same in `dopri5.f` (`DOPCOR`) and
 //! `dop853.f` (`DP86CO`): too many steps, a step too small for the arithmetic (or one that
-//! shrank to nothing on non-finite values), and the stretch of the last step onto `tf`.
+//! shrank to nothing on non-finite values), and the stretch of the last step onto `tf`; and the
+//! bounds on the next step after an accepted one.
 
 use crate::{Error, Options, Stats};
 
@@ -33,4 +34,19 @@ pub(crate) fn check_attempt(
         });
     }
     Ok(((x + 1.01 * h - tf) * posneg > 0.0).then_some(tf - x))
+}
+
+/// The next step after an accepted one, from the controller's proposal `hnew` (signed):
+/// at most `hmax`, and no larger than the accepted step `h` right after a rejection.
+#[inline(always)]
+pub(crate) fn bound_next(hnew: f64, h: f64, hmax: f64, posneg: f64, after_reject: bool) -> f64 {
+    let mut hnew = if hnew.abs() > hmax {
+        posneg * hmax
+    } else {
+        hnew
+    };
+    if after_reject {
+        hnew = posneg * hnew.abs().min(h.abs());
+    }
+    hnew
 }

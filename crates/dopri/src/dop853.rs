@@ -26,7 +26,7 @@
     reason = "exact comparisons are intended: they mirror Hairer's code (h == 0, te == x)"
 )]
 
-use crate::attempt::check_attempt;
+use crate::attempt::{bound_next, check_attempt};
 use crate::events::{brent, crossing};
 use crate::hinit::hinit;
 use crate::tableau853::*;
@@ -594,14 +594,8 @@ pub fn dop853_with_events<S: State, F: FnMut(f64, &S, &mut S)>(
             t_end = x;
             break;
         }
-        if hnew.abs() > hmax {
-            hnew = posneg * hmax;
-        }
-        if reject {
-            hnew = posneg * hnew.abs().min(h.abs());
-        }
+        h = bound_next(hnew, h, hmax, posneg, reject);
         reject = false;
-        h = hnew;
     }
 
     Ok(Solution {

@@ -8,7 +8,7 @@
     reason = "exact comparisons are intended: they mirror Hairer's code (h == 0)"
 )]
 
-use crate::attempt::check_attempt;
+use crate::attempt::{bound_next, check_attempt};
 use crate::control::{Fast, Hairer, StepControl};
 use crate::dense::continuous_extension;
 use crate::hinit::hinit;
@@ -234,12 +234,7 @@ fn dopcor<C: StepControl, S: State, F: FnMut(f64, &S, &mut S)>(
         if fixed {
             hnew = h;
         } else {
-            if hnew.abs() > hmax {
-                hnew = posneg * hmax;
-            }
-            if reject {
-                hnew = posneg * hnew.abs().min(h.abs());
-            }
+            hnew = bound_next(hnew, h, hmax, posneg, reject);
         }
         reject = false;
         h = hnew;
