@@ -338,7 +338,8 @@ fn unsupported(opts: &Options) -> Result<(), Error> {
 ///
 /// Start the options from [`Options::dop853`] for `dop853.f`'s defaults. Counts: [`Stats`]
 /// as `dop853.f` counts them (`nfev = 11·nstep + naccept + 2`), [`Solution::f_calls`] the
-/// calls made, three more per step that built an extension for an event.
+/// calls made: three more per step that built an extension (for an event or for
+/// [`Output::Refine`]).
 ///
 /// ```
 /// use dopri::{dop853_with_events, Options};
